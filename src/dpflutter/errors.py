@@ -1,0 +1,21 @@
+"""Errors that the command line reports as one clear line each, without a traceback."""
+
+from __future__ import annotations
+
+
+class DpflutterError(Exception):
+    """Base class: an error whose message is meant for the user, not a bug."""
+
+    exit_code = 2
+
+    def __init__(self, problems: list[str] | str):
+        self.problems = [problems] if isinstance(problems, str) else list(problems)
+        super().__init__("\n".join(self.problems))
+
+
+class ModelError(DpflutterError):
+    """The model file is missing, unreadable or invalid; one entry per problem."""
+
+
+class AnalysisError(DpflutterError):
+    """A valid model that cannot be analysed (for example too large for memory)."""

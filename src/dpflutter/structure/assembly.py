@@ -1,0 +1,106 @@
+"""Global stiffness and mass of the clamped wing beam, and attachment of bodies to it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from dpflutter.model.schema import Wing
+from dpflutter.structure.beam import element_stiffness, skew
+from dpflutter.structure.mass import lumped_wing_mass, rigid_body_mass
+from dpflutter.structure.mesh import DOF_NAMES, DOFS_PER_NODE, BeamMesh
+from dpflutter.structure.section import WingSections
+
+
+def assemble(blocks: np.ndarray, dofs: np.ndarray, size: int) -> np.ndarray:
+    """Sum element blocks (e, k, k) into a dense (size, size) matrix at DOF indices (e, k)."""
+    out = np.zeros((size, size))
+    rows = np.broadcast_to(dofs[:, :, None], blocks.shape)
+    cols = np.broadcast_to(dofs[:, None, :], blocks.shape)
+    np.add.at(out, (rows, cols), blocks)
+    return out
+
+
+def beam_stiffness(mesh: BeamMesh, sections: WingSections) -> np.ndarray:
+    """Global stiffness of all nodes (6 n, 6 n), N/m, N, N m/rad, paper Eq. 14 assembled."""
+    nodes = mesh.node_positions[mesh.element_nodes]
+    rot = np.broadcast_to(sections.material_rotation(), (mesh.elements, 2, 3, 3))
+    offset = np.broadcast_to(sections.material_offset(), (mesh.elements, 2, 3))
+    k_el = element_stiffness(nodes, rot, sections.law(mesh.eval_y), offset)
+    dofs = mesh.dof_index(mesh.element_nodes.ravel()).reshape(mesh.elements, 18)
+    return assemble(k_el, dofs, DOFS_PER_NODE * mesh.n_nodes)
+
+
+def point_attachment(mesh: BeamMesh, y: float, arm: np.ndarray) -> np.ndarray:
+    """Kinematic map (6, 6 n) from all nodal DOFs to [displacement, rotation] of a body point.
+
+    The body is rigidly attached to the beam reference line at span ``y`` (m), its point at
+    ``arm`` (m, global) from the reference line. The reference-line motion there is interpolated
+    with the element's shape functions (paper Eq. 12), so a body between nodes loads all three
+    nodes of its element consistently, and one on a node loads that node only.
+    """
+    nodes, n = mesh.locate(y)
+    t = np.zeros((6, DOFS_PER_NODE * mesh.n_nodes))
+    block = np.zeros((6, 6))
+    block[:3, :3] = np.eye(3)
+    block[:3, 3:] = -skew(np.asarray(arm, dtype=float))
+    block[3:, 3:] = np.eye(3)
+    for node, weight in zip(nodes, n):
+        t[:, DOFS_PER_NODE * node : DOFS_PER_NODE * (node + 1)] += weight * block
+    return t
+
+
+@dataclass(frozen=True)
+class WingStructure:
+    """Stiffness and mass of the wing with its point masses, on the free (unclamped) DOFs."""
+
+    wing: Wing
+
+    @cached_property
+    def mesh(self) -> BeamMesh:
+        return BeamMesh(self.wing.semi_span, self.wing.elements)
+
+    @cached_property
+    def sections(self) -> WingSections:
+        return WingSections(self.wing)
+
+    @cached_property
+    def free(self) -> np.ndarray:
+        """Indices of the free DOFs: all but the clamped root node."""
+        return np.arange(DOFS_PER_NODE, DOFS_PER_NODE * self.mesh.n_nodes)
+
+    @property
+    def size(self) -> int:
+        return self.free.size
+
+    @cached_property
+    def labels(self) -> list[str]:
+        """One label per free DOF, e.g. ``node3.uz``."""
+        return [f"node{i // DOFS_PER_NODE}.{DOF_NAMES[i % DOFS_PER_NODE]}" for i in self.free]
+
+    @cached_property
+    def stiffness(self) -> np.ndarray:
+        """Stiffness on the free DOFs (n, n); not symmetric (finite-volume element)."""
+        k = beam_stiffness(self.mesh, self.sections)
+        return k[np.ix_(self.free, self.free)]
+
+    def attachment(self, y: float, arm: np.ndarray) -> np.ndarray:
+        """:func:`point_attachment` restricted to the free DOFs, (6, n)."""
+        return point_attachment(self.mesh, y, arm)[:, self.free]
+
+    @cached_property
+    def mass(self) -> np.ndarray:
+        """Mass on the free DOFs (n, n): lumped distributed mass plus point masses, kg, kg m, kg m^2."""
+        mesh = self.mesh
+        nodal = lumped_wing_mass(mesh, self.sections)
+        dofs = mesh.dof_index(np.arange(mesh.n_nodes)).reshape(mesh.n_nodes, DOFS_PER_NODE)
+        m = assemble(nodal, dofs, DOFS_PER_NODE * mesh.n_nodes)[np.ix_(self.free, self.free)]
+        for pm in self.wing.point_masses:
+            y = pm.span_position * self.wing.semi_span
+            chord = float(self.sections.chord(y))
+            arm = np.array([(pm.chord_position - self.wing.elastic_axis) * chord, 0.0, pm.vertical_offset])
+            t = self.attachment(y, arm)
+            m += t.T @ rigid_body_mass(pm.mass, np.zeros(3), np.diag(pm.inertia)) @ t
+        return m
