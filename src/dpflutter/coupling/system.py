@@ -1,0 +1,114 @@
+"""The one assembly step: wing structure, strip aerodynamics and propellers into one system.
+
+Generalised coordinates q = [free wing DOFs (6 per node, root clamped), theta_0, psi_0,
+theta_1, psi_1, ...]; lag states z = two per aerodynamic strip. Cases:
+
+- ``coupled``: flexible wing with its aerodynamics and all propellers;
+- ``wing-only``: the paper's clean wing, no propellers at all;
+- ``propellers-only``: the propellers on a rigid wing (the classical Reed model).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dpflutter.aero.wagner import StripGeometry, strip_aerodynamics
+from dpflutter.coupling.propeller import add_propeller, kinematics
+from dpflutter.model.atmosphere import density as isa_density
+from dpflutter.model.schema import CASES, Model
+from dpflutter.solve.parametric import Power, SecondOrderSystem
+from dpflutter.structure.assembly import WingStructure
+from dpflutter.structure.mesh import DOFS_PER_NODE
+
+#: Index of the plunge (uz) and pitch (ry) DOF within a node.
+UZ, RY = 2, 4
+
+
+def air_density(model: Model) -> float:
+    """kg/m^3, from the model's density or ISA altitude."""
+    f = model.flight
+    return f.density if f.density is not None else isa_density(f.altitude)
+
+
+@dataclass(frozen=True)
+class StripLayout:
+    """Strips on the finite volumes of the non-root nodes: width and chord at the volume centre."""
+
+    nodes: np.ndarray
+    geometry: StripGeometry
+
+
+def wing_strips(structure: WingStructure) -> StripLayout:
+    mesh, wing = structure.mesh, structure.wing
+    nodes = np.arange(1, mesh.n_nodes)
+    bounds = mesh.volume_bounds[nodes]
+    centre = bounds.mean(axis=1)
+    geometry = StripGeometry(
+        semi_chord=0.5 * structure.sections.chord(centre),
+        width=bounds[:, 1] - bounds[:, 0],
+        elastic_axis=wing.elastic_axis,
+        aerodynamic_center=wing.aerodynamic_center,
+        lift_curve_slope=wing.lift_curve_slope,
+    )
+    return StripLayout(nodes, geometry)
+
+
+def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, density: float) -> None:
+    """Add the Wagner strip terms; strip (h, alpha) = (-uz, ry) of its node (h positive down)."""
+    layout = wing_strips(structure)
+    aero = strip_aerodynamics(layout.geometry, density)
+    n, s = system.n, layout.nodes.size
+    select = np.zeros((s, 2, n))  # strip coordinates (h, alpha) from q
+    rows = np.arange(s)
+    base = DOFS_PER_NODE * (layout.nodes - 1)  # free DOFs start at node 1
+    select[rows, 0, base + UZ] = -1.0
+    select[rows, 1, base + RY] = 1.0
+
+    def to_q(blocks: np.ndarray) -> np.ndarray:  # sum_s P_s^T B_s P_s
+        return np.einsum("sai,sab,sbj->ij", select, blocks, select)
+
+    system.mass += to_q(aero.mass)
+    lag = np.zeros((n, 2 * s))
+    from_q = np.zeros((2 * s, n))
+    from_rate = np.zeros((2 * s, n))
+    for j in range(2):  # two lag states per strip
+        cols = 2 * rows + j
+        lag[:, cols] = np.einsum("sai,sa->is", select, aero.lag2[:, :, j])
+        from_q[cols] = np.einsum("sb,sbi->si", aero.w_angle[:, j], select)
+        from_rate[cols] = np.einsum("sb,sbi->si", aero.w_rate[:, j], select)
+    decay = -np.diag(aero.decay.ravel())
+    system.add(Power(1), damping=to_q(aero.c1), lag_from_q=from_q, lag_decay=decay)
+    system.add(Power(2), stiffness=to_q(aero.k2), lag_coupling=lag)
+    system.add(Power(0), lag_from_rate=from_rate)
+
+
+def build_system(model: Model, case: str = "coupled") -> SecondOrderSystem:
+    """Assemble M q'' + C(U) q' + K(U) q = B(U) z for ``case`` (see module docstring)."""
+    if case not in CASES:
+        raise ValueError(f"case must be one of {CASES}, got {case!r}")
+    rho = air_density(model)
+    flexible = case != "propellers-only"
+    propellers = model.propellers if case != "wing-only" else ()
+    structure = WingStructure(model.wing)
+    n_wing = structure.size if flexible else 0
+    labels = list(structure.labels) if flexible else []
+    for i in range(len(propellers)):
+        labels += [f"prop{i}.pitch", f"prop{i}.yaw"]
+    n = len(labels)
+    n_lag = 2 * (structure.mesh.n_nodes - 1) if flexible else 0
+    system = SecondOrderSystem(np.zeros((n, n)), n_lag, labels)
+    if flexible:
+        system.mass[:n_wing, :n_wing] = structure.mass
+        k = np.zeros((n, n))
+        k[:n_wing, :n_wing] = structure.stiffness
+        system.add(Power(0), stiffness=k)
+        add_wing_aerodynamics(system, structure, rho)
+    for i, p in enumerate(propellers):
+        y = p.span_position * model.wing.semi_span
+        arm = np.array([p.pivot_offset_aft, 0.0, p.pivot_offset_up])
+        attach = structure.attachment(y, arm) if flexible else np.zeros((6, 0))
+        pitch = n_wing + 2 * i
+        add_propeller(system, p, kinematics(p, attach, n, pitch), pitch, rho)
+    return system

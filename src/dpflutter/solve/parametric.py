@@ -1,0 +1,139 @@
+"""Linear systems whose matrices depend on a scalar parameter (the airspeed), and their state form.
+
+A :class:`ParametricMatrix` is A(U) = sum_k f_k(U) A_k with scalar coefficient functions f_k:
+the speed-independent matrices A_k are built once and the matrix at any speed is a cheap sum,
+vectorised over many speeds at once. Nothing here knows about wings.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+Coefficient = Callable[[np.ndarray], np.ndarray]
+
+
+@dataclass(frozen=True)
+class Power:
+    """Coefficient f(U) = U**p (picklable, comparable, so equal powers merge)."""
+
+    p: int
+
+    def __call__(self, speeds: np.ndarray) -> np.ndarray:
+        return np.asarray(speeds, dtype=float) ** self.p
+
+
+@dataclass(frozen=True)
+class ParametricMatrix:
+    """A(U) = sum_k coefficients[k](U) * matrices[k]."""
+
+    coefficients: tuple[Coefficient, ...]
+    matrices: np.ndarray  # (k, N, N)
+
+    @property
+    def size(self) -> int:
+        return self.matrices.shape[1]
+
+    def at(self, speeds: np.ndarray | float) -> np.ndarray:
+        """Matrices at the given speeds: (s, N, N) for an array, (N, N) for a scalar."""
+        scalar = np.ndim(speeds) == 0
+        u = np.atleast_1d(np.asarray(speeds, dtype=float))
+        weights = np.stack([np.broadcast_to(f(u), u.shape) for f in self.coefficients], axis=1)
+        out = np.einsum("sk,kij->sij", weights, self.matrices, optimize=True)
+        return out[0] if scalar else out
+
+    def project(self, left: np.ndarray, right: np.ndarray) -> "ParametricMatrix":
+        """The parametric matrix left @ A(U) @ right (for reduced bases)."""
+        return ParametricMatrix(self.coefficients, left @ self.matrices @ right)
+
+
+@dataclass
+class SecondOrderTerm:
+    """One coefficient's share of M q'' + C q' + K q - B z = 0,  z' = Zq q + Zv q' + Zz z."""
+
+    coefficient: Coefficient
+    stiffness: np.ndarray | None = None
+    damping: np.ndarray | None = None
+    lag_coupling: np.ndarray | None = None
+    lag_from_q: np.ndarray | None = None
+    lag_from_rate: np.ndarray | None = None
+    lag_decay: np.ndarray | None = None
+
+
+@dataclass
+class SecondOrderSystem:
+    """M q'' + C(U) q' + K(U) q = B(U) z with lag states z' = Zq(U) q + Zv(U) q' + Zz(U) z.
+
+    M is constant (it does not depend on U). ``labels`` names the n coordinates q.
+    """
+
+    mass: np.ndarray
+    n_lag: int
+    labels: list[str]
+    terms: list[SecondOrderTerm] = field(default_factory=list)
+
+    @property
+    def n(self) -> int:
+        return self.mass.shape[0]
+
+    def add(self, coefficient: Coefficient, **blocks: np.ndarray) -> None:
+        """Add matrices to the term of ``coefficient`` (merging with an existing equal one)."""
+        for term in self.terms:
+            if term.coefficient == coefficient:
+                break
+        else:
+            term = SecondOrderTerm(coefficient)
+            self.terms.append(term)
+        for name, value in blocks.items():
+            current = getattr(term, name)
+            setattr(term, name, value if current is None else current + value)
+
+    def matrix(self, name: str, speed: float) -> np.ndarray:
+        """The summed matrix ``name`` (stiffness, damping, ...) at one speed."""
+        shape = {
+            "stiffness": (self.n, self.n),
+            "damping": (self.n, self.n),
+            "lag_coupling": (self.n, self.n_lag),
+            "lag_from_q": (self.n_lag, self.n),
+            "lag_from_rate": (self.n_lag, self.n),
+            "lag_decay": (self.n_lag, self.n_lag),
+        }[name]
+        out = np.zeros(shape)
+        for term in self.terms:
+            block = getattr(term, name)
+            if block is not None:
+                out += float(term.coefficient(np.array([speed]))[0]) * block
+        return out
+
+    def state_matrix(self) -> ParametricMatrix:
+        """First-order form x' = A(U) x, x = [q, q', z] (dimension 2 n + n_lag)."""
+        n, m = self.n, self.n_lag
+        size = 2 * n + m
+        inv_mass = np.linalg.inv(self.mass)
+        coefficients, matrices = [], []
+        identity = np.zeros((size, size))
+        identity[:n, n : 2 * n] = np.eye(n)
+        coefficients.append(Power(0))
+        matrices.append(identity)
+        for term in self.terms:
+            a = np.zeros((size, size))
+            if term.stiffness is not None:
+                a[n : 2 * n, :n] = -inv_mass @ term.stiffness
+            if term.damping is not None:
+                a[n : 2 * n, n : 2 * n] = -inv_mass @ term.damping
+            if term.lag_coupling is not None:
+                a[n : 2 * n, 2 * n :] = inv_mass @ term.lag_coupling
+            if term.lag_from_q is not None:
+                a[2 * n :, :n] = term.lag_from_q
+            if term.lag_from_rate is not None:
+                a[2 * n :, n : 2 * n] = term.lag_from_rate
+            if term.lag_decay is not None:
+                a[2 * n :, 2 * n :] = term.lag_decay
+            if term.coefficient == Power(0):
+                matrices[0] = matrices[0] + a
+            else:
+                coefficients.append(term.coefficient)
+                matrices.append(a)
+        return ParametricMatrix(tuple(coefficients), np.stack(matrices))
