@@ -84,11 +84,14 @@ def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, d
     system.add(Power(0), lag_from_rate=from_rate)
 
 
-def build_system(model: Model, case: str = "coupled") -> SecondOrderSystem:
-    """Assemble M q'' + C(U) q' + K(U) q = B(U) z for ``case`` (see module docstring)."""
+def build_system(model: Model, case: str = "coupled", density: float | None = None) -> SecondOrderSystem:
+    """Assemble M q'' + C(U) q' + K(U) q = B(U) z for ``case`` (see module docstring).
+
+    density: kg/m^3, overrides the model's (0 gives the system in vacuo).
+    """
     if case not in CASES:
         raise ValueError(f"case must be one of {CASES}, got {case!r}")
-    rho = air_density(model)
+    rho = air_density(model) if density is None else density
     flexible = case != "propellers-only"
     propellers = model.propellers if case != "wing-only" else ()
     structure = WingStructure(model.wing)

@@ -1,0 +1,12 @@
+"""dpflutter: minimum-complexity aeroelastic analysis of distributed-propulsion aircraft.
+
+Wing flutter, propeller whirl flutter and divergence of a cantilever wing with any number of
+propellers (finite-volume beam, Wagner strip aerodynamics, Reed's whirl model). SI units.
+"""
+
+from dpflutter.analysis import FlutterResult, Problem, analyze
+from dpflutter.errors import DpflutterError, ModelError
+from dpflutter.model import Model, load_model
+
+__all__ = ["DpflutterError", "FlutterResult", "Model", "ModelError", "Problem", "analyze", "load_model"]
+__version__ = "0.1.0"

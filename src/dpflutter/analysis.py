@@ -1,0 +1,170 @@
+"""Flutter and divergence analysis of a model: the Python API behind ``dpflutter flutter``.
+
+    >>> import dpflutter
+    >>> model = dpflutter.load_model("examples/p2006t.yaml")
+    >>> result = dpflutter.analyze(model, case="coupled")
+    >>> result.critical_speed, result.critical_type
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from dpflutter.coupling.system import air_density, build_system
+from dpflutter.model.schema import Model
+from dpflutter.solve.critical import Crossing, divergence_crossings, first_onset, flutter_crossings
+from dpflutter.solve.parametric import ParametricMatrix
+from dpflutter.solve.tracking import eigenvalues, track, upper_half
+from dpflutter.structure.modes import Modes, natural_modes
+
+#: Roots with |Im| below this share of the largest root at U = 0 are not oscillatory modes (lag states).
+OSCILLATORY = 1e-6
+
+
+@dataclass(frozen=True)
+class FlutterResult:
+    """Tracked roots over the sweep and the critical speeds found.
+
+    roots: (s, m) complex eigenvalues (1/s) of the m tracked modes at ``speeds`` (m/s).
+    Damping conventions (docs/theory.md): g = 2 Re(root)/|root| (V-g convention, positive =
+    unstable) and damping_ratio = -Re(root)/|root| (positive = stable), so g = -2 damping_ratio.
+    """
+
+    name: str
+    case: str
+    density: float
+    speeds: np.ndarray
+    roots: np.ndarray
+    mode_names: list[str]
+    natural_frequencies_hz: np.ndarray
+    crossings: list[Crossing] = field(default_factory=list)
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        return np.abs(self.roots.imag) / (2 * np.pi)
+
+    @property
+    def g(self) -> np.ndarray:
+        return 2.0 * self.roots.real / np.maximum(np.abs(self.roots), 1e-300)
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        return -0.5 * self.g
+
+    @property
+    def critical(self) -> Crossing | None:
+        return first_onset(self.crossings)
+
+    @property
+    def flutter(self) -> Crossing | None:
+        return first_onset(self.crossings, "flutter")
+
+    @property
+    def divergence(self) -> Crossing | None:
+        return first_onset(self.crossings, "divergence")
+
+    @property
+    def critical_speed(self) -> float | None:
+        return self.critical.speed if self.critical else None
+
+    @property
+    def critical_type(self) -> str | None:
+        return self.critical.kind if self.critical else None
+
+    def summary(self) -> dict:
+        """JSON-ready summary: critical speeds (m/s), frequencies (Hz), all crossings."""
+        crit, flut, div = self.critical, self.flutter, self.divergence
+        return {
+            "name": self.name,
+            "case": self.case,
+            "density": self.density,
+            "critical_speed": crit.speed if crit else None,
+            "critical_type": crit.kind if crit else None,
+            "critical_frequency_hz": crit.frequency_hz if crit else None,
+            "critical_mode": self.mode_names[crit.mode] if (crit and crit.mode is not None) else None,
+            "flutter_speed": flut.speed if flut else None,
+            "flutter_frequency_hz": flut.frequency_hz if flut else None,
+            "flutter_mode": self.mode_names[flut.mode] if flut else None,
+            "divergence_speed": div.speed if div else None,
+            "natural_frequencies_hz": [float(f) for f in self.natural_frequencies_hz],
+            "tracked_modes": self.mode_names,
+            "crossings": [c.as_dict(self.mode_names) for c in self.crossings],
+            "speed_range": [float(self.speeds[0]), float(self.speeds[-1])],
+        }
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A model and case prepared for solving: state matrix and in-vacuo modes (built once)."""
+
+    model: Model
+    case: str = "coupled"
+
+    @cached_property
+    def system(self):
+        return build_system(self.model, self.case)
+
+    @cached_property
+    def matrix(self) -> ParametricMatrix:
+        reduced = self.model.analysis.reduced_modes
+        if reduced is None:
+            return self.system.state_matrix()
+        from dpflutter.solve.reduction import modal_reduction
+
+        return modal_reduction(self.system, self.vacuum_modes, reduced).state_matrix()
+
+    @cached_property
+    def vacuum_modes(self) -> Modes:
+        vac = build_system(self.model, self.case, density=0.0)
+        return natural_modes(vac.matrix("stiffness", 0.0), vac.mass, vac.labels)
+
+    def start_roots(self) -> tuple[np.ndarray, list[str]]:
+        """Roots at U = 0 of the lowest tracked modes (ascending frequency), and their names."""
+        roots = upper_half(eigenvalues(self.matrix, np.array([0.0]))[0])
+        scale = np.abs(roots).max() if roots.size else 1.0
+        modes = roots[roots.imag > OSCILLATORY * scale]
+        modes = modes[np.argsort(modes.imag)][: self.model.analysis.tracked_modes]
+        vac = self.vacuum_modes
+        names = [vac.descriptions[i] if i < len(vac.descriptions) else f"mode {i + 1}" for i in range(modes.size)]
+        return modes, names
+
+
+def analyze(model: Model, case: str = "coupled", speeds: np.ndarray | None = None) -> FlutterResult:
+    """Sweep the airspeed, track the modes and find every flutter and divergence crossing.
+
+    speeds: m/s, ascending; default the model's ``flight.speed_range`` and ``speed_points``.
+    """
+    problem = Problem(model, case)
+    return solve(problem, speeds)
+
+
+def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
+    """:func:`analyze` on a prepared :class:`Problem` (reuses its matrices)."""
+    model = problem.model
+    if speeds is None:
+        lo, hi = model.flight.speed_range
+        speeds = np.linspace(lo, hi, model.flight.speed_points)
+    speeds = np.asarray(speeds, dtype=float)
+    grid = np.concatenate([[0.0], speeds]) if speeds[0] > 0 else speeds
+    start, names = problem.start_roots()
+    all_roots = eigenvalues(problem.matrix, grid)
+    tracked = track(problem.matrix, grid, start, all_roots)
+    tol = model.analysis.speed_tolerance
+    crossings = flutter_crossings(problem.matrix, grid, tracked, tol)
+    crossings += divergence_crossings(problem.matrix, grid, all_roots, tol)
+    crossings.sort(key=lambda c: c.speed)
+    keep = slice(grid.size - speeds.size, None)
+
+    return FlutterResult(
+        name=model.name,
+        case=problem.case,
+        density=air_density(model),
+        speeds=speeds,
+        roots=tracked[keep],
+        mode_names=names,
+        natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
+        crossings=crossings,
+    )

@@ -1,0 +1,50 @@
+"""The ``dpflutter`` command group and its error handling.
+
+User errors (bad model file, bad option value) print one line per problem on stderr and exit
+with code 2, without a traceback; ``--debug`` shows the traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+from importlib import import_module
+
+import click
+
+from dpflutter.errors import DpflutterError
+
+#: Command modules; each defines ``command`` (a click command).
+COMMANDS = ("modes", "convergence", "flutter")
+
+
+class Group(click.Group):
+    """Click group that turns DpflutterError into clean one-line messages."""
+
+    def invoke(self, ctx: click.Context):
+        try:
+            return super().invoke(ctx)
+        except DpflutterError as exc:
+            if ctx.params.get("debug"):
+                raise
+            for line in exc.problems:
+                click.echo(f"error: {line}", err=True)
+            ctx.exit(exc.exit_code)
+
+
+@click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})
+@click.option("--debug", is_flag=True, help="Show tracebacks for errors.")
+@click.version_option(package_name="dpflutter")
+def cli(debug: bool) -> None:
+    """dpflutter: aeroelastic stability of distributed-propulsion wings (SI units throughout)."""
+
+
+for _name in COMMANDS:
+    cli.add_command(import_module(f"dpflutter.cli.{_name}").command)
+
+
+def main() -> None:
+    try:
+        cli(standalone_mode=True)
+    except KeyboardInterrupt:
+        click.echo("interrupted", err=True)
+        sys.exit(130)

@@ -1,0 +1,43 @@
+"""``dpflutter modes``: in-vacuo natural frequencies and mode descriptions."""
+
+from __future__ import annotations
+
+import click
+
+from dpflutter.cli.options import echo_json, case_option, json_option, load, model_argument, plot_option
+from dpflutter.coupling.system import build_system
+from dpflutter.structure.modes import natural_modes
+
+
+@click.command("modes")
+@model_argument
+@case_option
+@click.option("--count", default=10, show_default=True, type=click.IntRange(1, 10000), help="Modes to print.")
+@json_option
+@plot_option
+def command(model_file: str, case: str, count: int, as_json: bool, plot_dir: str | None) -> None:
+    """Natural frequencies (Hz) and dominant motion of each in-vacuo mode."""
+    model = load(model_file)
+    system = build_system(model, case, density=0.0)
+    modes = natural_modes(system.matrix("stiffness", 0.0), system.mass, system.labels)
+    if plot_dir:
+        from dpflutter.plot.modes import write_mode_shapes
+        from dpflutter.structure.assembly import WingStructure
+
+        node_y = WingStructure(model.wing).mesh.node_y
+        for path in write_mode_shapes(modes, system.labels, node_y, plot_dir, count):
+            click.echo(f"wrote {path}", err=True)
+    if as_json:
+        echo_json(
+            {
+                "name": model.name,
+                "case": case,
+                "natural_frequencies_hz": modes.frequencies_hz.tolist(),
+                "modes": modes.descriptions,
+            }
+        )
+        return
+    click.echo(f"{model.name}  ({case}, in vacuo, {model.wing.elements} elements, {system.n} DOFs)")
+    click.echo(f"{'mode':>4}  {'frequency (Hz)':>14}  description")
+    for i in range(min(count, modes.frequencies_hz.size)):
+        click.echo(f"{i + 1:>4}  {modes.frequencies_hz[i]:>14.3f}  {modes.descriptions[i]}")

@@ -1,0 +1,33 @@
+"""Options shared by several commands."""
+
+from __future__ import annotations
+
+import json
+
+import click
+
+from dpflutter.model.load import load_model
+from dpflutter.model.schema import CASES
+
+model_argument = click.argument("model_file", type=click.Path(dir_okay=False, path_type=str))
+case_option = click.option(
+    "--case",
+    type=click.Choice(CASES),
+    default="coupled",
+    show_default=True,
+    help="coupled: wing and propellers; wing-only: clean wing; propellers-only: rigid wing.",
+)
+json_option = click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
+plot_option = click.option(
+    "--plot", "plot_dir", type=click.Path(file_okay=False, path_type=str), default=None, help="Write PNG plots into DIR."
+)
+
+
+def load(path: str):
+    """Load and validate a model file (errors are reported by the command group)."""
+    return load_model(path)
+
+
+def echo_json(data) -> None:
+    """Print ``data`` as JSON on stdout."""
+    click.echo(json.dumps(data, indent=2, allow_nan=False, default=float))

@@ -1,0 +1,1 @@
+"""Output files: written atomically (temporary file in the same folder, then a rename)."""

@@ -1,0 +1,5 @@
+"""Figures (matplotlib, Agg backend: no screen needed)."""
+
+import matplotlib
+
+matplotlib.use("Agg")

@@ -1,0 +1,1 @@
+"""Studies on top of the analysis: convergence, parameter sweeps, layouts, execution."""

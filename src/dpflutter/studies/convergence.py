@@ -1,0 +1,41 @@
+"""Convergence of the clean wing's natural frequencies with the number of elements (paper Fig. 5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dpflutter.model.schema import Model
+from dpflutter.structure.assembly import WingStructure
+from dpflutter.structure.modes import natural_modes
+
+
+@dataclass(frozen=True)
+class Convergence:
+    """frequencies_hz[i, k]: k-th natural frequency with elements[i] elements (clean wing)."""
+
+    elements: np.ndarray
+    frequencies_hz: np.ndarray
+    descriptions: list[str]  # of the finest mesh's modes
+
+    def as_dict(self) -> dict:
+        return {
+            "elements": self.elements.tolist(),
+            "frequencies_hz": self.frequencies_hz.tolist(),
+            "modes": self.descriptions,
+        }
+
+
+def convergence(model: Model, max_elements: int = 10, modes: int = 6) -> Convergence:
+    """Clean-wing in-vacuo frequencies (Hz) for 1..max_elements elements, first ``modes`` modes."""
+    counts = np.arange(1, max_elements + 1)
+    table = np.full((counts.size, modes), np.nan)
+    descriptions: list[str] = []
+    for i, n in enumerate(counts):
+        structure = WingStructure(model.wing.model_copy(update={"elements": int(n)}))
+        result = natural_modes(structure.stiffness, structure.mass, structure.labels)
+        k = min(modes, result.frequencies_hz.size)
+        table[i, :k] = result.frequencies_hz[:k]
+        descriptions = result.descriptions[:modes]
+    return Convergence(counts, table, descriptions)
