@@ -4,9 +4,9 @@ Wing flutter, propeller whirl flutter and divergence of a cantilever wing with a
 propellers (finite-volume beam, Wagner strip aerodynamics, Reed's whirl model). SI units.
 """
 
-from dpflutter.analysis import FlutterResult, Problem, analyze
+from dpflutter.analysis import FlutterResult, Problem, analyze, critical_speeds
 from dpflutter.errors import DpflutterError, ModelError
 from dpflutter.model import Model, load_model
 
-__all__ = ["DpflutterError", "FlutterResult", "Model", "ModelError", "Problem", "analyze", "load_model"]
+__all__ = ["DpflutterError", "FlutterResult", "Model", "ModelError", "Problem", "analyze", "critical_speeds", "load_model"]
 __version__ = "0.1.0"

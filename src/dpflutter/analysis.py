@@ -168,3 +168,17 @@ def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
         natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
         crossings=crossings,
     )
+
+
+def critical_speeds(model: Model, case: str = "coupled") -> dict:
+    """Critical, flutter and divergence speeds of one configuration, without the curves.
+
+    The entry point of design studies: returns the JSON summary of :meth:`FlutterResult.summary`
+    less the per-mode lists. Same answer as :func:`analyze`, computed as cheaply as possible.
+    """
+    summary = analyze(model, case).summary()
+    keep = (
+        "critical_speed", "critical_type", "critical_frequency_hz", "critical_mode",
+        "flutter_speed", "flutter_frequency_hz", "flutter_mode", "divergence_speed",
+    )
+    return {k: summary[k] for k in keep}
