@@ -12,12 +12,15 @@ that they also follow the wing's motion: with the in-plane relative wind w (m/s;
 components) and the disc's angular rate omega_d (rad/s; about y and z),
 
     F_hub = N_b/2 K_a A1 w / (Omega R)                                 (in-plane force, N)
-    M_hub = N_b/2 K_a R [ -A3 omega_d / Omega + s (A2' / mu) w / (Omega R) ]   (N m)
+    M_hub = N_b/2 K_a R [ -A3 omega_d / Omega + s (A2' / mu) w_tilt / (Omega R) ]   (N m)
 
-s = +1 for a rotor turning clockwise seen from behind, -1 otherwise. For a pylon pivoting on a
-rigid wing, w = V (-psi, theta) - a R (-psi', theta') and the moments about the pivot reduce
-exactly to paper Eqs. 18-19. As in the paper, the in-plane force due to the disc's angular rate
-(the A2 cross-damping of the full Houbolt-Reed model) is not included.
+with w_tilt = V (-psi, theta) the in-plane wind of the tilted disc alone, and s = +1 for a rotor
+turning clockwise seen from behind, -1 otherwise. For a pylon pivoting on a rigid wing,
+w = V (-psi, theta) - a R (-psi', theta') and the moments about the pivot are exactly paper
+Eqs. 18-19. Like the paper, the model leaves out the two cross-damping terms of the full
+Houbolt-Reed theory: the in-plane force due to the disc's angular rate and the hub moment due to
+the hub's in-plane velocity (both of the A2 = (c/R) int mu eta^2 / sqrt(mu^2 + eta^2) kind);
+``tests/coupling/test_propeller.py`` measures them with an independent blade-element sum.
 
 The functions below return the products with Omega written so that they stay finite at
 Omega = 0 or V = 0 (for example Omega R^3 A1 = c R int V^2 / W deta, W = sqrt(V^2 + (Omega R eta)^2)).
@@ -82,8 +85,7 @@ class HubLoadCoefficient:
       "force"        Omega R^3 A1        = c R int V^2 / W deta          (m^3/s), times w
       "force_angle"  V Omega R^3 A1                                      times the angles
       "damping"      Omega R^5 A3        = c R^5 Omega^2 int eta^4 / W   times omega_d
-      "cross"        Omega R^4 A2' / mu  = c R^3 Omega int V eta^2 / W   times w
-      "cross_angle"  V Omega R^4 A2' / mu                                times the angles
+      "cross_angle"  V Omega R^4 A2' / mu = c R^3 Omega V int V eta^2 / W, times the angles
       "spin"         Omega (rad/s), for the gyroscopic moment
     """
 
@@ -105,7 +107,7 @@ class HubLoadCoefficient:
             value = c * r * np.sum(_WEIGHT * vv**2 / w, axis=-1)
         elif self.kind == "damping":
             return c * r**5 * omega**2 * np.sum(_WEIGHT * _ETA**4 / w, axis=-1)
-        elif self.kind in ("cross", "cross_angle"):
+        elif self.kind == "cross_angle":
             value = c * r**3 * omega * np.sum(_WEIGHT * vv * _ETA**2 / w, axis=-1)
         else:
             raise ValueError(f"unknown hub-load coefficient {self.kind!r}")

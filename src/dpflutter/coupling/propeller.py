@@ -133,4 +133,3 @@ def add_propeller(
     system.add(coefficient("force"), damping=-kappa * force_to_q @ hub_rate)
     system.add(coefficient("damping"), damping=kappa * moment_to_q @ disc_rate)
     system.add(coefficient("cross_angle"), stiffness=-kappa * s * moment_to_q @ angles)
-    system.add(coefficient("cross"), damping=-kappa * s * moment_to_q @ hub_rate)

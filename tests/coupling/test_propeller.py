@@ -1,0 +1,206 @@
+"""Reed's whirl-flutter model: limit cases, an independent blade-element check, the paper's equations."""
+
+import math
+
+import numpy as np
+import pytest
+
+from dpflutter import analyze, load_model
+from dpflutter.aero.propeller import HubLoadCoefficient, RotorSpeed, reed_integrals, reed_integrals_closed_form
+from dpflutter.coupling.propeller import pylon_inertia, rotor_polar_inertia
+from dpflutter.coupling.system import build_system
+from dpflutter.model.schema import Model
+from dpflutter.solve.tracking import eigenvalues
+
+EXAMPLE = "examples/p2006t.yaml"
+
+
+def example(propellers=None, **prop):
+    data = load_model(EXAMPLE).model_dump()
+    if propellers is not None:
+        data["propellers"] = propellers
+    for p in data["propellers"]:
+        p.update(prop)
+    return Model.model_validate(data)
+
+
+def propeller_roots(model, speed=0.0, density=None):
+    system = build_system(model, "propellers-only", density=density)
+    roots = eigenvalues(system.state_matrix(), np.array([speed]))[0]
+    return np.sort(roots[roots.imag > 0].imag), system
+
+
+def test_non_rotating_propeller_on_a_rigid_wing_has_the_given_frequencies():
+    # Omega = 0, V = 0, undamped mounts: the roots are exactly 2 pi 7 Hz (paper Table 2).
+    model = example(rpm=0.0, advance_ratio=None, pitch_damping=0.0, yaw_damping=0.0)
+    omegas, _ = propeller_roots(model, 0.0, density=0.0)
+    np.testing.assert_allclose(omegas / (2 * np.pi), [7.0, 7.0], rtol=1e-12)
+
+
+def test_spin_splits_the_pair_into_backward_and_forward_whirl_as_the_gyroscope_says():
+    # Truth: I th'' - G ps' + K th = 0, I ps'' + G th' + K ps = 0 with G = I_x Omega has
+    # omega = sqrt((G / 2I)^2 + K / I) -+ G / 2I (backward, forward whirl), e.g. Reed (1966).
+    rpm = 2250.0
+    model = example(rpm=rpm, advance_ratio=None, pitch_damping=0.0, yaw_damping=0.0)
+    omegas, _ = propeller_roots(model, 0.0, density=0.0)
+    p = model.propellers[0]
+    i_n, g = pylon_inertia(p), rotor_polar_inertia(p) * rpm * 2 * np.pi / 60
+    k = i_n * (2 * np.pi * 7.0) ** 2
+    root = math.sqrt((g / (2 * i_n)) ** 2 + k / i_n)
+    np.testing.assert_allclose(omegas, [root - g / (2 * i_n), root + g / (2 * i_n)], rtol=1e-12)
+
+
+def whirl_sense(shape, rotation):
+    """'forward' or 'backward': sense of the rotor-nose path relative to the spin.
+
+    The nose (ahead of the pivot) moves by (d_y, d_z) = arm (-psi, theta); for a mode
+    exp(i w t) its path turns about +x at the rate sign of -Im(conj(D_y) D_z). The spin axis
+    is -x for a clockwise rotor seen from behind.
+    """
+    theta, psi = shape
+    turn_about_x = -np.imag(np.conj(-psi) * theta)
+    spin_x = -1.0 if rotation == "cw" else 1.0
+    return "forward" if turn_about_x * spin_x > 0 else "backward"
+
+
+@pytest.mark.parametrize("rotation", ["cw", "ccw"])
+def test_whirl_flutter_is_backward_whirl_and_independent_of_rotation_sense(rotation):
+    model = example(rotation=rotation)
+    result = analyze(model, "propellers-only")
+    crossing = result.flutter
+    system = build_system(model, "propellers-only")
+    a = system.state_matrix().at(crossing.speed)
+    values, vectors = np.linalg.eig(a)
+    k = np.argmin(np.abs(values - 1j * 2 * np.pi * crossing.frequency_hz))
+    assert whirl_sense(vectors[:2, k], rotation) == "backward"
+    reference = analyze(example(rotation="cw"), "propellers-only").flutter.speed
+    assert abs(crossing.speed - reference) < 0.01  # mirror image: same physics
+
+
+def test_reed_integrals_quadrature_matches_the_closed_forms():
+    mu = np.array([0.02, 0.2, 0.624, 1.5, 5.0])
+    numeric, exact = reed_integrals(mu, 0.12), reed_integrals_closed_form(mu, 0.12)
+    for key in numeric:
+        np.testing.assert_allclose(numeric[key], exact[key], rtol=1e-6)
+
+
+def test_rigid_wing_system_is_exactly_paper_eqs_17_to_19():
+    # Transcribe paper Eqs. 17-19 by hand (with the closed-form A integrals and
+    # K_a = a0/2 rho (Omega R)^2 R^2) and compare with the assembled 2x2 matrices.
+    model = example()
+    p = model.propellers[0]
+    system = build_system(model, "propellers-only")
+    rho = analyze(model, "propellers-only", speeds=np.array([1.0, 2.0])).density
+    speed = 180.0
+    omega = 2 * np.pi * speed / (p.advance_ratio * p.diameter)
+    radius = p.diameter / 2
+    mu = speed / (omega * radius)
+    a = p.rotor_cg / radius
+    A = reed_integrals_closed_form(np.array(mu), p.blade_chord / radius)
+    k_a = 0.5 * p.blade_lift_curve_slope * rho * (omega * radius) ** 2 * radius**2
+    f = p.blades / 2 * k_a * radius
+    i_n, i_x = pylon_inertia(p), rotor_polar_inertia(p)
+    w0 = 2 * np.pi * 7.0
+    damping = f * (A["A3"] + a**2 * A["A1"]) / omega + 2 * 0.005 * i_n * w0
+    c = np.array([[damping, -i_x * omega], [i_x * omega, damping]])
+    k = np.array([[i_n * w0**2 - f * a * A["A1p"], f * A["A2p"]], [-f * A["A2p"], i_n * w0**2 - f * a * A["A1p"]]])
+    np.testing.assert_allclose(system.mass, i_n * np.eye(2), rtol=1e-12)
+    np.testing.assert_allclose(system.matrix("damping", speed), c, rtol=1e-6)
+    np.testing.assert_allclose(system.matrix("stiffness", speed), k, rtol=1e-6)
+
+
+def blade_element_hub_loads(v, omega, tilt, hub_velocity, disc_rate, radius=0.762, chord=0.0924, blades=3, rho=1.0):
+    """Independent truth: sum quasi-steady blade-element lift over blades and radius.
+
+    Each element of a blade at azimuth phi (from +y toward +z) sees the air relative to it;
+    its section lift 1/2 rho W^2 c a0 (beta - atan(V_a / V_t)) with the pitch beta set for zero
+    lift at the reference state (Reed's assumption), acts perpendicular to the relative wind:
+    thrust V_t/W along the disc axis, V_a/W against the rotation. Loads are summed on the hub
+    (force y, z; moment y, z about the hub). Clockwise rotor seen from behind.
+    """
+    from scipy.spatial.transform import Rotation
+
+    a0 = 2 * np.pi
+    r, weight = np.polynomial.legendre.leggauss(400)
+    r, weight = 0.5 * radius * (r + 1), 0.5 * radius * weight
+    tilt_matrix = Rotation.from_rotvec([0.0, tilt[0], tilt[1]]).as_matrix()
+    axis = tilt_matrix @ np.array([-1.0, 0.0, 0.0])
+    force, moment = np.zeros(3), np.zeros(3)
+    for phi in 2 * np.pi * np.arange(blades) / blades:
+        radial = tilt_matrix @ np.array([0.0, np.cos(phi), np.sin(phi)])
+        tangent = np.cross(axis, radial)  # blade motion for spin along the disc axis
+        position = r[:, None] * radial
+        v_element = hub_velocity + np.cross(disc_rate, position) + omega * r[:, None] * tangent
+        relative = np.array([v, 0.0, 0.0]) - v_element
+        v_axial = -(relative @ axis)
+        v_tang = -(relative @ tangent)
+        beta = np.arctan2(v, omega * r)
+        w2 = v_axial**2 + v_tang**2
+        lift = 0.5 * rho * w2 * chord * a0 * (beta - np.arctan2(v_axial, v_tang))
+        w = np.sqrt(w2)
+        f = (lift * v_tang / w)[:, None] * axis - (lift * v_axial / w)[:, None] * tangent
+        force += (weight[:, None] * f).sum(axis=0)
+        moment += (weight[:, None] * np.cross(position, f)).sum(axis=0)
+    return np.r_[force[1:], moment[1:]]
+
+
+@pytest.mark.parametrize("speed", [40.0, 120.0])
+def test_hub_loads_match_an_independent_blade_element_calculation(speed):
+    # Small perturbations (central differences, step 1e-5) of the nonlinear blade-element
+    # loads against the linear hub-load formulas. Tolerance 1e-4: both integrate smooth
+    # functions of the radius accurately; the difference is the finite-difference error.
+    omega = 2 * np.pi * 2250 / 60
+    radius, chord, rho = 0.762, 0.0924, 1.0
+    rotor = RotorSpeed(2 * radius, rpm=2250.0)
+    u = np.array([speed])
+    kappa = 0.5 * 3 * 0.5 * 2 * np.pi * rho
+
+    def coef(kind):
+        return float(HubLoadCoefficient(kind, radius, chord, rotor)(u)[0])
+
+    def derivative(**kwargs):
+        eps = 1e-5
+        args = {"tilt": np.zeros(2), "hub_velocity": np.zeros(3), "disc_rate": np.zeros(3)}
+        plus = {k: v.copy() for k, v in args.items()}
+        minus = {k: v.copy() for k, v in args.items()}
+        for name, index in kwargs.items():
+            plus[name][index] += eps
+            minus[name][index] -= eps
+        hi = blade_element_hub_loads(speed, omega, **plus, radius=radius, chord=chord, rho=rho)
+        lo = blade_element_hub_loads(speed, omega, **minus, radius=radius, chord=chord, rho=rho)
+        return (hi - lo) / (2 * eps)
+
+    scale = kappa * max(coef("force_angle"), coef("cross_angle"), coef("damping"))
+    # pitch tilt theta: in-plane wind w = (0, V theta)
+    expected = kappa * np.r_[0.0, coef("force_angle"), 0.0, coef("cross_angle")]
+    np.testing.assert_allclose(derivative(tilt=0), expected, atol=1e-4 * scale)
+    # yaw tilt psi: w = (-V psi, 0)
+    expected = kappa * np.r_[-coef("force_angle"), 0.0, -coef("cross_angle"), 0.0]
+    np.testing.assert_allclose(derivative(tilt=1), expected, atol=1e-4 * scale)
+    # hub velocity v_z: in-plane force for w = (0, -v_z); the blade elements also give a hub
+    # moment (the second cross-damping term that the paper and this model leave out)
+    measured = derivative(hub_velocity=2)
+    np.testing.assert_allclose(measured[:2], -kappa * np.r_[0.0, coef("force")], atol=1e-4 * scale)
+    omitted = kappa * coef("cross_angle") / speed  # (A2'/mu) term per unit in-plane velocity
+    np.testing.assert_allclose(measured[3], -omitted, rtol=1e-3)
+    # disc pitch rate: moment -kappa c_M3; the blade elements also give an in-plane force,
+    # the A2 cross-damping term that the paper's Eqs. 18-19 (and this model) leave out.
+    measured = derivative(disc_rate=1)
+    assert abs(measured[2] - (-kappa * coef("damping"))) < 1e-4 * scale
+    assert abs(measured[3]) < 1e-4 * scale
+
+
+def test_results_do_not_depend_on_the_order_of_propellers():
+    base = load_model(EXAMPLE).model_dump()["propellers"][0]
+    inboard = dict(base, span_position=0.3)
+    outboard = dict(base, span_position=0.75, rotor_mass=5.0, rotation="ccw")
+    one = analyze(example(propellers=[inboard, outboard]), "coupled").summary()
+    two = analyze(example(propellers=[outboard, inboard]), "coupled").summary()
+    for key in ("critical_speed", "flutter_speed", "divergence_speed"):
+        assert one[key] == pytest.approx(two[key], abs=1e-6)
+
+
+def test_two_propellers_at_the_same_station_work():
+    base = load_model(EXAMPLE).model_dump()["propellers"][0]
+    result = analyze(example(propellers=[base, dict(base, rotation="ccw")]), "coupled")
+    assert result.critical_speed is not None and np.all(np.isfinite(result.roots))
