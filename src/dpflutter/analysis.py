@@ -13,6 +13,7 @@ from functools import cached_property
 
 import numpy as np
 
+from dpflutter.coupling.propeller import whirl_sense
 from dpflutter.coupling.system import air_density, build_system
 from dpflutter.model.schema import Model
 from dpflutter.solve.critical import Crossing, divergence_crossings, first_onset, flutter_crossings
@@ -41,6 +42,7 @@ class FlutterResult:
     mode_names: list[str]
     natural_frequencies_hz: np.ndarray
     crossings: list[Crossing] = field(default_factory=list)
+    whirl: list[str | None] = field(default_factory=list)  # per crossing: propeller whirl sense, if any
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -91,7 +93,11 @@ class FlutterResult:
             "divergence_speed": div.speed if div else None,
             "natural_frequencies_hz": [float(f) for f in self.natural_frequencies_hz],
             "tracked_modes": self.mode_names,
-            "crossings": [c.as_dict(self.mode_names) for c in self.crossings],
+            "critical_whirl": self.whirl[self.crossings.index(crit)] if crit and self.whirl else None,
+            "crossings": [
+                {**c.as_dict(self.mode_names), "whirl": w}
+                for c, w in zip(self.crossings, self.whirl or [None] * len(self.crossings))
+            ],
             "speed_range": [float(self.speeds[0]), float(self.speeds[-1])],
         }
 
@@ -157,6 +163,7 @@ def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     crossings += divergence_crossings(problem.matrix, grid, all_roots, tol)
     crossings.sort(key=lambda c: c.speed)
     keep = slice(grid.size - speeds.size, None)
+    whirl = [propeller_whirl(problem, c) for c in crossings]
 
     return FlutterResult(
         name=model.name,
@@ -167,7 +174,30 @@ def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
         mode_names=names,
         natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
         crossings=crossings,
+        whirl=whirl,
     )
+
+
+#: Share of a mode's displacement norm in a propeller's (theta, psi) above which its whirl is reported.
+WHIRL_PARTICIPATION = 0.1
+
+
+def propeller_whirl(problem: Problem, crossing: Crossing) -> str | None:
+    """Whirl sense ('forward'/'backward') of the propeller taking most part in a flutter mode."""
+    labels = problem.system.labels
+    pitch = [i for i, label in enumerate(labels) if label.endswith(".pitch")]
+    if crossing.kind != "flutter" or not pitch:
+        return None
+    matrix = problem.system.state_matrix().at(crossing.speed)
+    values, vectors = np.linalg.eig(matrix)
+    k = np.argmin(np.abs(values - 1j * 2 * np.pi * crossing.frequency_hz))
+    q = vectors[: problem.system.n, k]
+    share = np.array([abs(q[i]) ** 2 + abs(q[i + 1]) ** 2 for i in pitch]) / np.sum(np.abs(q) ** 2)
+    best = int(np.argmax(share))
+    if share[best] < WHIRL_PARTICIPATION:
+        return None
+    propeller = problem.model.propellers[int(labels[pitch[best]][4:].split(".")[0])]
+    return whirl_sense(q[pitch[best]], q[pitch[best] + 1], propeller.rotation)
 
 
 def critical_speeds(model: Model, case: str = "coupled") -> dict:

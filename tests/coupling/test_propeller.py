@@ -7,7 +7,7 @@ import pytest
 
 from dpflutter import analyze, load_model
 from dpflutter.aero.propeller import HubLoadCoefficient, RotorSpeed, reed_integrals, reed_integrals_closed_form
-from dpflutter.coupling.propeller import pylon_inertia, rotor_polar_inertia
+from dpflutter.coupling.propeller import pylon_inertia, rotor_polar_inertia, whirl_sense
 from dpflutter.coupling.system import build_system
 from dpflutter.model.schema import Model
 from dpflutter.solve.tracking import eigenvalues
@@ -37,6 +37,18 @@ def test_non_rotating_propeller_on_a_rigid_wing_has_the_given_frequencies():
     np.testing.assert_allclose(omegas / (2 * np.pi), [7.0, 7.0], rtol=1e-12)
 
 
+def test_whirl_sense_of_the_gyroscopic_modes():
+    # Independent check of the whirl-sense convention: with spin and no air, the lower root
+    # of the split pair is backward whirl and the higher forward whirl (Reed 1966).
+    model = example(rpm=2250.0, advance_ratio=None, pitch_damping=0.0, yaw_damping=0.0)
+    a = build_system(model, "propellers-only", density=0.0).state_matrix().at(0.0)
+    values, vectors = np.linalg.eig(a)
+    upper = np.flatnonzero(values.imag > 0)
+    low, high = upper[np.argsort(values[upper].imag)]
+    assert whirl_sense(*vectors[:2, low], "cw") == "backward"
+    assert whirl_sense(*vectors[:2, high], "cw") == "forward"
+
+
 def test_spin_splits_the_pair_into_backward_and_forward_whirl_as_the_gyroscope_says():
     # Truth: I th'' - G ps' + K th = 0, I ps'' + G th' + K ps = 0 with G = I_x Omega has
     # omega = sqrt((G / 2I)^2 + K / I) -+ G / 2I (backward, forward whirl), e.g. Reed (1966).
@@ -50,19 +62,6 @@ def test_spin_splits_the_pair_into_backward_and_forward_whirl_as_the_gyroscope_s
     np.testing.assert_allclose(omegas, [root - g / (2 * i_n), root + g / (2 * i_n)], rtol=1e-12)
 
 
-def whirl_sense(shape, rotation):
-    """'forward' or 'backward': sense of the rotor-nose path relative to the spin.
-
-    The nose (ahead of the pivot) moves by (d_y, d_z) = arm (-psi, theta); for a mode
-    exp(i w t) its path turns about +x at the rate sign of -Im(conj(D_y) D_z). The spin axis
-    is -x for a clockwise rotor seen from behind.
-    """
-    theta, psi = shape
-    turn_about_x = -np.imag(np.conj(-psi) * theta)
-    spin_x = -1.0 if rotation == "cw" else 1.0
-    return "forward" if turn_about_x * spin_x > 0 else "backward"
-
-
 @pytest.mark.parametrize("rotation", ["cw", "ccw"])
 def test_whirl_flutter_is_backward_whirl_and_independent_of_rotation_sense(rotation):
     model = example(rotation=rotation)
@@ -72,7 +71,8 @@ def test_whirl_flutter_is_backward_whirl_and_independent_of_rotation_sense(rotat
     a = system.state_matrix().at(crossing.speed)
     values, vectors = np.linalg.eig(a)
     k = np.argmin(np.abs(values - 1j * 2 * np.pi * crossing.frequency_hz))
-    assert whirl_sense(vectors[:2, k], rotation) == "backward"
+    assert whirl_sense(*vectors[:2, k], rotation) == "backward"
+    assert result.summary()["critical_whirl"] == "backward"
     reference = analyze(example(rotation="cw"), "propellers-only").flutter.speed
     assert abs(crossing.speed - reference) < 0.01  # mirror image: same physics
 

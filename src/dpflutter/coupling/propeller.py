@@ -133,3 +133,15 @@ def add_propeller(
     system.add(coefficient("force"), damping=-kappa * force_to_q @ hub_rate)
     system.add(coefficient("damping"), damping=kappa * moment_to_q @ disc_rate)
     system.add(coefficient("cross_angle"), stiffness=-kappa * s * moment_to_q @ angles)
+
+
+def whirl_sense(theta: complex, psi: complex, rotation: str) -> str:
+    """'forward' or 'backward' whirl of a mode with amplitudes (theta, psi) ~ exp(i w t), w > 0.
+
+    The rotor nose moves by arm * (-psi, theta) in the (y, z) plane; its path turns about +x with
+    the sign of -Im(conj(-psi) theta). Forward whirl turns with the rotor (spin axis -x for a
+    clockwise rotor seen from behind), backward whirl against it.
+    """
+    turn_about_x = -np.imag(np.conj(-psi) * theta)
+    spin_x = SPIN_AXIS_CW[0] * (1.0 if rotation == "cw" else -1.0)
+    return "forward" if turn_about_x * spin_x > 0 else "backward"
