@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import click
+import numpy as np
 
 from dpflutter.cli.options import echo_json, json_option, load, model_argument, plot_option
 from dpflutter.studies.convergence import convergence
@@ -29,4 +30,4 @@ def command(model_file: str, max_elements: int, n_modes: int, as_json: bool, plo
     header = "".join(f"{d[:18]:>20}" for d in study.descriptions)
     click.echo(f"{'elements':>8}{header}")
     for n, row in zip(study.elements, study.frequencies_hz):
-        click.echo(f"{n:>8}" + "".join(f"{f:>20.3f}" for f in row))
+        click.echo(f"{n:>8}" + "".join(f"{f:>20.3f}" if np.isfinite(f) else f"{'-':>20}" for f in row))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import click
 
@@ -30,4 +31,15 @@ def load(path: str):
 
 def echo_json(data) -> None:
     """Print ``data`` as JSON on stdout."""
-    click.echo(json.dumps(data, indent=2, allow_nan=False, default=float))
+    click.echo(json.dumps(_finite(data), indent=2, allow_nan=False, default=float))
+
+
+def _finite(data):
+    """Replace NaN and infinities by None (JSON has no NaN)."""
+    if isinstance(data, dict):
+        return {k: _finite(v) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [_finite(v) for v in data]
+    if isinstance(data, float) and not math.isfinite(data):
+        return None
+    return data

@@ -28,14 +28,22 @@ class Convergence:
 
 
 def convergence(model: Model, max_elements: int = 10, modes: int = 6) -> Convergence:
-    """Clean-wing in-vacuo frequencies (Hz) for 1..max_elements elements, first ``modes`` modes."""
+    """Clean-wing in-vacuo frequencies (Hz) for 1..max_elements elements, first ``modes`` modes.
+
+    Columns are the finest mesh's first modes; on coarser meshes each is matched by its
+    description (e.g. "2nd bending"), since coarse meshes can order close modes differently.
+    A mode a coarse mesh cannot represent is NaN.
+    """
     counts = np.arange(1, max_elements + 1)
-    table = np.full((counts.size, modes), np.nan)
-    descriptions: list[str] = []
-    for i, n in enumerate(counts):
+    results = []
+    for n in counts:
         structure = WingStructure(model.wing.model_copy(update={"elements": int(n)}))
-        result = natural_modes(structure.stiffness, structure.mass, structure.labels)
-        k = min(modes, result.frequencies_hz.size)
-        table[i, :k] = result.frequencies_hz[:k]
-        descriptions = result.descriptions[:modes]
+        results.append(natural_modes(structure.stiffness, structure.mass, structure.labels))
+    descriptions = [d.split(" + ")[0] for d in results[-1].descriptions[:modes]]
+    table = np.full((counts.size, len(descriptions)), np.nan)
+    for i, result in enumerate(results):
+        names = [d.split(" + ")[0] for d in result.descriptions]
+        for k, wanted in enumerate(descriptions):
+            if wanted in names:
+                table[i, k] = result.frequencies_hz[names.index(wanted)]
     return Convergence(counts, table, descriptions)
