@@ -171,6 +171,13 @@ def test_material_frame_rotation_rotates_the_law():
     np.testing.assert_allclose(rotated.stiffness, plain.stiffness, atol=1e-6 * np.abs(plain.stiffness).max())
 
 
+def test_rotation_matrix_matches_scipy():
+    from dpflutter.structure.section import rotation_matrix
+
+    for rotvec in ([0.0, 0.0, 0.0], [0.3, -1.1, 0.7], [np.pi / 2, 0, 0]):
+        np.testing.assert_allclose(rotation_matrix(rotvec), Rotation.from_rotvec(rotvec).as_matrix(), atol=1e-14)
+
+
 @pytest.mark.parametrize("elements", [1, 3, 7])
 def test_cantilever_stiffness_has_positive_eigenvalues(elements):
     # The sign pitfall of paper Eq. 4: a clamped beam's stiffness must be positive definite

@@ -11,9 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
-
 from dpflutter.model.schema import Tapered, Wing
+from dpflutter.structure.beam import skew
 
 #: Section frame: columns are the section axes (1, 2, 3) in global components.
 SECTION_FRAME = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
@@ -22,6 +21,16 @@ SECTION_FRAME = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
 CHORDWISE_EI_FACTOR = 50.0
 #: Default shear stiffness: isotropic G/E = 1/(2(1+nu)), nu = 0.3, half the section carrying shear.
 POISSON, SHEAR_AREA_FRACTION = 0.3, 0.5
+
+
+def rotation_matrix(rotvec: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a rotation vector (axis times angle, rad): Rodrigues' formula."""
+    rotvec = np.asarray(rotvec, dtype=float)
+    angle = float(np.linalg.norm(rotvec))
+    if angle == 0.0:
+        return np.eye(3)
+    k = skew(rotvec / angle)
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * k @ k
 
 
 def tapered(value: Tapered | None, eta: np.ndarray) -> np.ndarray:
@@ -94,8 +103,7 @@ class WingSections:
 
     def material_rotation(self) -> np.ndarray:
         """Material frame (3, 3): columns are the material axes in global components (Eq. 7)."""
-        rot = Rotation.from_rotvec(np.radians(self.wing.material_frame.rotation)).as_matrix()
-        return SECTION_FRAME @ rot
+        return SECTION_FRAME @ rotation_matrix(np.radians(self.wing.material_frame.rotation))
 
     def material_offset(self) -> np.ndarray:
         """Material-frame origin relative to the elastic axis, in material axes, m."""
