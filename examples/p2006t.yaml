@@ -2,6 +2,13 @@
 # ("A minimum complexity model for the aeroelastic analysis of distributed propulsion aircraft",
 # Tables 1-2, data from its Ref. [2]). Units SI. Values the paper does not give are marked
 # ASSUMED with the reason; docs/validation.md shows how sensitive the critical speeds are to them.
+#
+# What dpflutter gets (docs/validation.md; paper Table 3 in brackets, its reference after the slash):
+#   clean wing       --case wing-only        150.5 m/s divergence, flutter 150.7 m/s  (149 / 152)
+#   propeller only   --case propellers-only  209.4 m/s backward-whirl flutter         (225 / 221)
+#   propeller+wing   --case coupled          147.6 m/s divergence, flutter 177.0 m/s  (160 / 152)
+# Divergence does not depend on the assumed wing mass; the whirl-flutter speed depends on the
+# assumed rotor and nacelle inertias, the coupled flutter speed on the pivot position.
 name: Tecnam P2006T wing with one propeller (paper Tables 1-2)
 
 flight:
