@@ -4,12 +4,17 @@ from __future__ import annotations
 
 
 class DpflutterError(Exception):
-    """Base class: an error whose message is meant for the user, not a bug."""
+    """Base class: an error whose message is meant for the user, not a bug.
+
+    ``problems`` holds one line per problem (newlines inside a problem are replaced by spaces,
+    so that every problem prints as exactly one line).
+    """
 
     exit_code = 2
 
     def __init__(self, problems: list[str] | str):
-        self.problems = [problems] if isinstance(problems, str) else list(problems)
+        items = [problems] if isinstance(problems, str) else list(problems)
+        self.problems = [" ".join(str(p).splitlines()) for p in items] or ["unknown problem"]
         super().__init__("\n".join(self.problems))
 
 
@@ -19,3 +24,7 @@ class ModelError(DpflutterError):
 
 class AnalysisError(DpflutterError):
     """A valid model that cannot be analysed (for example too large for memory)."""
+
+
+class ModelWarning(UserWarning):
+    """A valid model with something the user should know (printed as ``warning: ...``)."""

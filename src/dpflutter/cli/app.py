@@ -1,17 +1,19 @@
 """The ``dpflutter`` command group and its error handling.
 
 User errors (bad model file, bad option value) print one line per problem on stderr and exit
-with code 2, without a traceback; ``--debug`` shows the traceback.
+with code 2, without a traceback; ``--debug`` shows the traceback. Model warnings
+(:class:`~dpflutter.errors.ModelWarning`) print as ``warning: ...`` lines on stderr.
 """
 
 from __future__ import annotations
 
 import sys
+import warnings
 from importlib import import_module
 
 import click
 
-from dpflutter.errors import DpflutterError
+from dpflutter.errors import DpflutterError, ModelWarning
 
 #: Command modules; each defines ``command`` (a click command).
 COMMANDS = ("modes", "convergence", "flutter")
@@ -22,13 +24,24 @@ class Group(click.Group):
 
     def invoke(self, ctx: click.Context):
         try:
-            return super().invoke(ctx)
+            with warnings.catch_warnings():
+                warnings.simplefilter("always", ModelWarning)
+                warnings.showwarning = _show_warning
+                return super().invoke(ctx)
         except DpflutterError as exc:
             if ctx.params.get("debug"):
                 raise
             for line in exc.problems:
                 click.echo(f"error: {line}", err=True)
             ctx.exit(exc.exit_code)
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Model warnings print as one ``warning: ...`` line; others as Python prints them."""
+    if issubclass(category, ModelWarning):
+        click.echo(f"warning: {' '.join(str(message).splitlines())}", err=True)
+    else:
+        sys.stderr.write(warnings.formatwarning(message, category, filename, lineno, line))
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})

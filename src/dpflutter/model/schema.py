@@ -1,19 +1,180 @@
 """The model file: typed, validated description of a wing with propellers.
 
-Every field states its unit. Frames and sign conventions: ``docs/theory.md``.
-The key reference in ``docs/model-file.md`` is generated from this module
-(``python -m dpflutter.model.reference``); do not edit it by hand.
+Every field states its unit: the text of its ``description`` before the first ``;`` is the unit
+(``-`` for a dimensionless number, ``count`` for an integer count, ``text`` for free text). The
+rules of every field (type, range) are declared here and nowhere else; ``docs/reliability.md``
+lists them and ``docs/model-file.md`` is generated from this module. Frames and sign
+conventions: ``docs/theory.md``.
+
+Numbers are numbers: text such as ``"12"``, booleans, NaN and infinities are refused, never
+coerced. Ranges are physical where physics gives one (fractions in [0, 1], damping ratios
+below 1) and otherwise generous plausibility bounds that catch typos (a 2 km chord) and keep the
+arithmetic finite; they are chosen so that every real aircraft, and far more, fits inside.
+
+Cross-field rules (exactly one of two keys, stiffness law positive definite, propeller discs
+that intersect, ...) report each problem with the path of the offending field, through
+:func:`problems_error`, so the loader can print its file line.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+import numbers
+import re
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+from pydantic_core import PydanticCustomError
+
+#: Error type of a cross-field check; ``ctx["problems"]`` lists (relative path, value, rule).
+PROBLEMS = "dpflutter_problems"
+
+
+def problems_error(problems: list[tuple[tuple, Any, str]]) -> PydanticCustomError:
+    """One validation error carrying several located problems (expanded by the loader)."""
+    summary = "; ".join(".".join(map(str, p)) + ": " + rule if p else rule for p, _, rule in problems)
+    return PydanticCustomError(PROBLEMS, "{summary}", {"summary": summary, "problems": problems})
+
+
+# ---------------------------------------------------------------------------------------------
+# Value types: numbers that refuse text, booleans and non-finite values.
+
+
+def _type_name(value: Any) -> str:
+    return {str: "text", bool: "a boolean", type(None): "empty", dict: "a mapping", list: "a list"}.get(
+        type(value), type(value).__name__
+    )
+
+
+#: Text accepted as a number: a plain decimal number, as JSON and YAML 1.2 write it. PyYAML
+#: (YAML 1.1) reads 7.0e5 and 1e5 as text, so files written through it quote them; any other
+#: text ("12 m", "stiff", "nan", "0x10") is refused.
+_NUMBER_TEXT = re.compile(r"\s*[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?\s*")
+
+
+def _to_float(value: Any) -> float:
+    if isinstance(value, str) and _NUMBER_TEXT.fullmatch(value):
+        value = float(value)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise PydanticCustomError("dpflutter_number", "must be a number, got {kind}", {"kind": _type_name(value)})
+    try:
+        out = float(value)
+    except OverflowError:
+        raise PydanticCustomError("dpflutter_finite", "must be a finite number, got one too large", {}) from None
+    if not math.isfinite(out):
+        raise PydanticCustomError("dpflutter_finite", "must be a finite number", {})
+    return out
+
+
+def _to_int(value: Any) -> int:
+    if isinstance(value, str) and _NUMBER_TEXT.fullmatch(value):
+        value = float(value) if any(c in value for c in ".eE") else int(value)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise PydanticCustomError("dpflutter_number", "must be a whole number, got {kind}", {"kind": _type_name(value)})
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    number = _to_float(value)
+    if not number.is_integer():
+        raise PydanticCustomError("dpflutter_integer", "must be a whole number, got {number}", {"number": number})
+    return int(number)
+
+
+def _vector(size: int, shape: str):
+    def check(value: Any) -> tuple[float, ...]:
+        if not isinstance(value, (list, tuple)) or len(value) != size:
+            got = f"a list of {len(value)}" if isinstance(value, (list, tuple)) else _type_name(value)
+            raise PydanticCustomError(
+                "dpflutter_vector", "must be a list of {size} numbers {shape}, got {got}",
+                {"size": size, "shape": shape, "got": got},
+            )
+        out = []
+        for i, item in enumerate(value):
+            try:
+                out.append(_to_float(item))
+            except PydanticCustomError as exc:
+                raise PydanticCustomError(
+                    "dpflutter_vector", "item {index} {rule}", {"index": i, "rule": exc.message()}
+                ) from None
+        return tuple(out)
+
+    return check
+
+
+def _matrix6(value: Any) -> tuple[tuple[float, ...], ...]:
+    if not isinstance(value, (list, tuple)) or len(value) != 6:
+        got = f"a list of {len(value)}" if isinstance(value, (list, tuple)) else _type_name(value)
+        raise PydanticCustomError("dpflutter_matrix", "must be 6 rows of 6 numbers, got {got}", {"got": got})
+    rows = []
+    for r, row in enumerate(value):
+        try:
+            rows.append(_vector(6, "")(row))
+        except PydanticCustomError as exc:
+            raise PydanticCustomError(
+                "dpflutter_matrix", "row {row}: {rule}", {"row": r, "rule": " ".join(exc.message().split())}
+            ) from None
+    return tuple(rows)
+
+
+def _tapered(value: Any) -> float | tuple[float, float]:
+    if isinstance(value, (list, tuple)):
+        if len(value) != 2:
+            raise PydanticCustomError(
+                "dpflutter_tapered", "must be a number or [root, tip], got a list of {n}", {"n": len(value)}
+            )
+        return _vector(2, "[root, tip]")(value)
+    try:
+        return _to_float(value)
+    except PydanticCustomError as exc:
+        if exc.type == "dpflutter_number":
+            raise PydanticCustomError(
+                "dpflutter_tapered", "must be a number or [root, tip], got {kind}", {"kind": _type_name(value)}
+            ) from None
+        raise
+
+
+def _tapered_range(upper: float):
+    """After-validator: every value of a tapered property in (0, upper]."""
+
+    def check(value: float | tuple[float, float]) -> float | tuple[float, float]:
+        pairs = zip(("root value", "tip value"), value) if isinstance(value, tuple) else [("", value)]
+        for where, v in pairs:
+            if not 0.0 < v <= upper:
+                raise PydanticCustomError(
+                    "dpflutter_range", "{where}must be in (0, {upper}]", {"where": f"{where} {v:g} " if where else "", "upper": f"{upper:g}"}
+                )
+        return value
+
+    return check
+
+
+def _no_empty_list(value: Any) -> Any:
+    """An empty YAML entry (``propellers:`` with nothing after it) means an empty list."""
+    return () if value is None else value
+
+
+#: A finite real number (int or float in the file; text, booleans, NaN and inf refused).
+Real = Annotated[float, BeforeValidator(_to_float)]
+#: A whole number (5 or 5.0; 5.5, text and booleans refused).
+Whole = Annotated[int, BeforeValidator(_to_int)]
+Text = Annotated[str, Field(max_length=500)]
+
+
+def tapered(upper: float):
+    """A property constant along the span or linear from root to tip, each value in (0, upper]."""
+    return Annotated[float | tuple[float, float], BeforeValidator(_tapered), AfterValidator(_tapered_range(upper))]
+
 
 #: A property that is either constant along the span or varies linearly from root to tip.
 Tapered = float | tuple[float, float]
+
+#: Plausibility bounds (SI) shared by several fields; see docs/reliability.md.
+MAX_LENGTH = 200.0  # m: a semi-span; lengths of parts are bounded by MAX_PART
+MAX_PART = 50.0  # m: chords, offsets, propeller arms
+MAX_STIFFNESS = 1.0e15  # N m^2 or N: EI, GJ, EA, GA (an airliner wing root is about 1e10 N m^2)
+MAX_MASS_PER_LENGTH = 1.0e5  # kg/m
+MAX_MASS = 1.0e6  # kg
+MAX_INERTIA = 1.0e8  # kg m^2 (kg m per length)
+MAX_SPEED = 1000.0  # m/s
 
 
 class Strict(BaseModel):
@@ -22,69 +183,84 @@ class Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=False, frozen=True)
 
 
-def _positive(value: Tapered, name: str) -> None:
-    values = value if isinstance(value, tuple) else (value,)
-    for v in values:
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be finite and > 0, got {v!r}")
+def _speed_range(value: tuple[float, float]) -> tuple[float, float]:
+    lo, hi = value
+    if lo < 0:
+        raise PydanticCustomError("dpflutter_speeds", "the lowest speed must be >= 0", {})
+    if lo >= hi:
+        raise PydanticCustomError("dpflutter_speeds", "empty range: the lowest speed must be below the highest", {})
+    if hi > MAX_SPEED:
+        raise PydanticCustomError("dpflutter_speeds", "the highest speed must be <= {top:g} (incompressible strip theory)", {"top": MAX_SPEED})
+    return value
 
 
-def _fraction(value: float, name: str) -> None:
-    if not (0.0 <= value <= 1.0):
-        raise ValueError(f"{name} must be a fraction in [0, 1], got {value!r}")
+def _positive_definite(matrix: SixBySix | None) -> SixBySix | None:
+    rule = None if matrix is None else _stiffness_matrix_problem(matrix)
+    if rule:
+        raise PydanticCustomError("dpflutter_matrix", rule, {})
+    return matrix
 
 
 class Flight(Strict):
     """Flight condition and airspeed sweep."""
 
-    altitude: float | None = Field(
+    altitude: Real | None = Field(
         None, ge=-500.0, le=20000.0, description="m; ISA altitude. Give exactly one of altitude and density."
     )
-    density: float | None = Field(None, gt=0.0, le=2.0, description="kg/m^3; air density. Exclusive with altitude.")
-    speed_range: tuple[float, float] = Field(
-        ..., description="m/s; [lowest, highest] true airspeed of the sweep, 0 < lowest < highest."
+    density: Real | None = Field(None, gt=0.0, le=2.0, description="kg/m^3; air density. Exclusive with altitude.")
+    speed_range: Annotated[
+        tuple[float, float], BeforeValidator(_vector(2, "[lowest, highest]")), AfterValidator(_speed_range)
+    ] = Field(
+        ..., description="m/s; [lowest, highest] true airspeed of the sweep, 0 <= lowest < highest <= 1000."
     )
-    speed_points: int = Field(146, ge=2, le=100000, description="number of airspeeds in the sweep (uniform).")
+    speed_points: Whole = Field(146, ge=2, le=100000, description="count; number of airspeeds in the sweep (uniform).")
 
     @model_validator(mode="after")
     def _check(self) -> "Flight":
-        if (self.altitude is None) == (self.density is None):
-            raise ValueError("give exactly one of 'altitude' (m) and 'density' (kg/m^3)")
-        lo, hi = self.speed_range
-        if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo < hi):
-            raise ValueError(f"speed_range must satisfy 0 < lowest < highest, got [{lo}, {hi}]")
+        if self.altitude is None and self.density is None:
+            raise problems_error([((), None, "give exactly one of 'altitude' (m) and 'density' (kg/m^3); neither is given")])
+        if self.altitude is not None and self.density is not None:
+            raise problems_error([(("density",), self.density, "give exactly one of 'altitude' (m) and 'density' (kg/m^3), not both")])
         return self
 
 
 class PointMass(Strict):
     """A concentrated mass on the wing (battery, fuel, ...), paper Eq. 15."""
 
-    span_position: float = Field(..., description="fraction of the semi-span from the root, in [0, 1].")
-    mass: float = Field(..., gt=0.0, description="kg.")
-    chord_position: float = Field(0.5, description="fraction of the local chord from the leading edge, in [0, 1].")
-    vertical_offset: float = Field(0.0, description="m; height of the mass above the elastic axis.")
-    inertia: tuple[float, float, float] = Field(
+    span_position: Real = Field(..., ge=0.0, le=1.0, description="fraction of the semi-span; from the root, in [0, 1].")
+    mass: Real = Field(..., gt=0.0, le=MAX_MASS, description="kg; the concentrated mass.")
+    chord_position: Real = Field(
+        0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge, in [0, 1]."
+    )
+    vertical_offset: Real = Field(
+        0.0, ge=-MAX_PART, le=MAX_PART, description="m; height of the mass above the elastic axis."
+    )
+    inertia: Annotated[tuple[float, float, float], BeforeValidator(_vector(3, "[Ixx, Iyy, Izz]"))] = Field(
         (0.0, 0.0, 0.0), description="kg m^2; moments of inertia about its own centre, axes x aft, y outboard, z up."
     )
 
     @model_validator(mode="after")
     def _check(self) -> "PointMass":
-        _fraction(self.span_position, "span_position")
-        _fraction(self.chord_position, "chord_position")
-        if min(self.inertia) < 0:
-            raise ValueError(f"inertia must be >= 0, got {list(self.inertia)}")
+        if not all(0.0 <= i <= MAX_INERTIA for i in self.inertia):
+            raise problems_error([(("inertia",), list(self.inertia), f"each moment of inertia must be >= 0 and <= {MAX_INERTIA:g} kg m^2")])
         return self
 
 
 class MaterialFrame(Strict):
     """Orientation and offset of the material frame in which the 6x6 law is given (paper Eqs. 7-11)."""
 
-    rotation: tuple[float, float, float] = Field(
+    rotation: Annotated[tuple[float, float, float], BeforeValidator(_vector(3, "[rx, ry, rz]"))] = Field(
         (0.0, 0.0, 0.0),
         description="deg; rotation vector (axis times angle) of the material frame relative to the section frame.",
     )
-    offset_aft: float = Field(0.0, description="m; material-frame origin aft of the elastic axis.")
-    offset_up: float = Field(0.0, description="m; material-frame origin above the elastic axis.")
+    offset_aft: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; material-frame origin aft of the elastic axis.")
+    offset_up: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; material-frame origin above the elastic axis.")
+
+    @model_validator(mode="after")
+    def _check(self) -> "MaterialFrame":
+        if math.hypot(*self.rotation) > 360.0:
+            raise problems_error([(("rotation",), list(self.rotation), "the rotation angle (length of the vector) must be <= 360 deg")])
+        return self
 
 
 SixBySix = tuple[
@@ -100,152 +276,236 @@ SixBySix = tuple[
 class Wing(Strict):
     """Straight (unswept) cantilever wing, clamped at the root; beam reference line on the elastic axis."""
 
-    semi_span: float = Field(..., gt=0.0, le=200.0, description="m; root (clamped) to tip.")
-    elements: int = Field(5, ge=1, le=2000, description="number of 3-node finite-volume beam elements.")
-    chord: Tapered = Field(..., description="m; constant, or [root, tip] with linear taper.")
-    elastic_axis: float = Field(0.5, description="chord fraction from the leading edge.")
-    center_of_gravity: float = Field(0.5, description="chord fraction from the leading edge.")
-    aerodynamic_center: float = Field(0.25, description="chord fraction from the leading edge.")
-    thickness_to_chord: float = Field(
+    semi_span: Real = Field(..., gt=0.0, le=MAX_LENGTH, description="m; root (clamped) to tip.")
+    elements: Whole = Field(
+        5, ge=1, le=2000,
+        description="count; number of 3-node finite-volume beam elements (also limited by memory, docs/reliability.md).",
+    )
+    chord: tapered(MAX_PART) = Field(..., description="m; constant, or [root, tip] with linear taper.")
+    elastic_axis: Real = Field(0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
+    center_of_gravity: Real = Field(0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
+    aerodynamic_center: Real = Field(0.25, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
+    thickness_to_chord: Real = Field(
         0.15, gt=0.0, le=0.5, description="-; used only for the default axial and shear stiffness."
     )
-    mass_per_length: Tapered = Field(..., description="kg/m; constant or [root, tip].")
-    radius_of_gyration: float | None = Field(
+    mass_per_length: tapered(MAX_MASS_PER_LENGTH) = Field(..., description="kg/m; constant or [root, tip].")
+    radius_of_gyration: Real | None = Field(
         None, gt=0.0, le=1.0, description="chord fraction; torsional radius of gyration about the elastic axis."
     )
-    torsional_inertia: Tapered | None = Field(
+    torsional_inertia: tapered(MAX_INERTIA) | None = Field(
         None, description="kg m; mass moment of inertia per unit span about the elastic axis (exclusive with radius_of_gyration)."
     )
-    bending_stiffness: Tapered | None = Field(None, description="N m^2; flapwise EI.")
-    chordwise_bending_stiffness: Tapered | None = Field(
+    bending_stiffness: tapered(MAX_STIFFNESS) | None = Field(None, description="N m^2; flapwise EI.")
+    chordwise_bending_stiffness: tapered(MAX_STIFFNESS) | None = Field(
         None, description="N m^2; edgewise EI. Default 50 x flapwise EI (about (c/t)^2 for t/c = 0.14)."
     )
-    torsional_stiffness: Tapered | None = Field(None, description="N m^2; GJ.")
-    axial_stiffness: Tapered | None = Field(
+    torsional_stiffness: tapered(MAX_STIFFNESS) | None = Field(None, description="N m^2; GJ.")
+    axial_stiffness: tapered(MAX_STIFFNESS) | None = Field(
         None, description="N; EA. Default 4 EI / (t/c * c)^2: flapwise EI carried by skins at +-t/2."
     )
-    shear_stiffness: Tapered | None = Field(
+    shear_stiffness: tapered(MAX_STIFFNESS) | None = Field(
         None, description="N; GA (both directions). Default EA / (2 (1 + 0.3)) * 0.5: isotropic, half the section in shear."
     )
-    stiffness_matrix: SixBySix | None = Field(
+    stiffness_matrix: Annotated[SixBySix, BeforeValidator(_matrix6), AfterValidator(_positive_definite)] | None = Field(
         None,
-        description="6x6 cross-section law (N, N m, N m^2) in the material frame, order [EA, GA_chord, GA_vert, GJ, EI_flap, EI_chord]; replaces the scalar stiffnesses.",
+        description="N, N m, N m^2; 6x6 cross-section law in the material frame, order [EA, GA_chord, GA_vert, GJ, EI_flap, EI_chord]; replaces the scalar stiffnesses.",
     )
-    material_frame: MaterialFrame = Field(default_factory=MaterialFrame, description="material frame of the 6x6 law.")
-    lift_curve_slope: float = Field(2.0 * math.pi, gt=0.0, le=20.0, description="1/rad; section lift-curve slope.")
-    point_masses: tuple[PointMass, ...] = Field((), description="list of concentrated masses.")
+    material_frame: MaterialFrame = Field(default_factory=MaterialFrame, description="-; material frame of the 6x6 law.")
+    lift_curve_slope: Real = Field(2.0 * math.pi, gt=0.0, le=20.0, description="1/rad; section lift-curve slope.")
+    point_masses: Annotated[tuple[PointMass, ...], BeforeValidator(_no_empty_list)] = Field(
+        (), description="-; list of concentrated masses."
+    )
 
     @model_validator(mode="after")
     def _check(self) -> "Wing":
-        for name in ("elastic_axis", "center_of_gravity", "aerodynamic_center"):
-            _fraction(getattr(self, name), name)
-        _positive(self.chord, "chord")
-        _positive(self.mass_per_length, "mass_per_length")
-        if (self.radius_of_gyration is None) == (self.torsional_inertia is None):
-            raise ValueError("give exactly one of 'radius_of_gyration' (chord fraction) and 'torsional_inertia' (kg m)")
-        if self.torsional_inertia is not None:
-            _positive(self.torsional_inertia, "torsional_inertia")
+        problems: list[tuple[tuple, Any, str]] = []
+        if self.radius_of_gyration is None and self.torsional_inertia is None:
+            problems.append(((), None, "give exactly one of 'radius_of_gyration' (chord fraction) and 'torsional_inertia' (kg m); neither is given"))
+        elif self.radius_of_gyration is not None and self.torsional_inertia is not None:
+            problems.append((("torsional_inertia",), self.torsional_inertia,
+                             "give exactly one of 'radius_of_gyration' (chord fraction) and 'torsional_inertia' (kg m), not both"))
         scalar = ("bending_stiffness", "torsional_stiffness")
         optional = ("chordwise_bending_stiffness", "axial_stiffness", "shear_stiffness")
         if self.stiffness_matrix is None:
             for name in scalar:
                 if getattr(self, name) is None:
-                    raise ValueError(f"'{name}' is required unless 'stiffness_matrix' is given")
+                    problems.append(((name,), None, "required key is missing (it may be left out only when 'stiffness_matrix' is given)"))
+        else:
             for name in scalar + optional:
                 if getattr(self, name) is not None:
-                    _positive(getattr(self, name), name)
-        else:
-            given = [n for n in scalar + optional if getattr(self, n) is not None]
-            if given:
-                raise ValueError(f"give either 'stiffness_matrix' or scalar stiffnesses, not both (also got {given})")
-            _check_stiffness_matrix(self.stiffness_matrix)
-        if self.radius_of_gyration is not None:
-            offset = abs(self.center_of_gravity - self.elastic_axis)
-            if self.radius_of_gyration < offset:
-                raise ValueError(
-                    f"radius_of_gyration {self.radius_of_gyration} is smaller than the CG offset {offset:.3f} "
-                    "from the elastic axis: the inertia about the CG would be negative"
-                )
+                    problems.append(((name,), getattr(self, name), "give either 'stiffness_matrix' or the scalar stiffnesses, not both"))
+        offset = abs(self.center_of_gravity - self.elastic_axis)
+        if self.radius_of_gyration is not None and self.torsional_inertia is None and self.radius_of_gyration < offset:
+            problems.append((("radius_of_gyration",), self.radius_of_gyration,
+                             f"must be >= the CG offset {offset:.4g} (chord fraction) from the elastic axis, "
+                             "or the torsional inertia about the CG would be negative"))
+        if self.torsional_inertia is not None and self.radius_of_gyration is None and offset > 0:
+            eta = [i / 100 for i in range(101)]
+            worst = min(eta, key=lambda e: _at(self.torsional_inertia, e) - _at(self.mass_per_length, e) * (offset * _at(self.chord, e)) ** 2)
+            inertia = _at(self.torsional_inertia, worst)
+            needed = _at(self.mass_per_length, worst) * (offset * _at(self.chord, worst)) ** 2
+            if inertia < needed * (1 - 1e-12):
+                problems.append((("torsional_inertia",), self.torsional_inertia,
+                                 f"must be >= m (x_cg)^2 = {needed:.4g} kg m at {worst:g} of the semi-span, "
+                                 "or the torsional inertia about the CG would be negative"))
+        if problems:
+            raise problems_error(problems)
         return self
 
 
-def _check_stiffness_matrix(matrix: SixBySix) -> None:
+def _at(value: Tapered, eta: float) -> float:
+    return value[0] + (value[1] - value[0]) * eta if isinstance(value, tuple) else value
+
+
+def _stiffness_matrix_problem(matrix) -> str | None:
     import numpy as np
 
     d = np.asarray(matrix, dtype=float)
-    if not np.all(np.isfinite(d)):
-        raise ValueError("stiffness_matrix must be finite")
-    if not np.allclose(d, d.T, rtol=1e-9, atol=1e-9 * np.abs(d).max()):
-        raise ValueError("stiffness_matrix must be symmetric (an elastic law)")
-    if np.linalg.eigvalsh(d).min() <= 0:
-        raise ValueError("stiffness_matrix must be positive definite")
+    scale = np.abs(d).max()
+    if scale > MAX_STIFFNESS:
+        return f"every entry must be at most {MAX_STIFFNESS:g} in magnitude"
+    if not np.allclose(d, d.T, rtol=1e-9, atol=1e-9 * scale):
+        return "must be symmetric (an elastic law)"
+    if scale == 0 or np.linalg.eigvalsh(d).min() <= 1e-12 * scale:
+        return "must be positive definite (every deformation stores energy)"
+    return None
 
 
 class Propeller(Strict):
     """A propeller on a pylon, Reed's 2-DOF whirl model (paper Eqs. 17-21)."""
 
-    span_position: float = Field(..., description="fraction of the semi-span from the root, in [0, 1].")
-    blades: int = Field(..., ge=2, le=12, description="number of blades.")
-    diameter: float = Field(..., gt=0.0, le=20.0, description="m.")
-    blade_chord: float = Field(..., gt=0.0, description="m; blade chord (constant along the radius).")
-    rpm: float | None = Field(None, ge=0.0, le=1.0e5, description="rev/min; fixed rotational speed. Exclusive with advance_ratio.")
-    advance_ratio: float | None = Field(
-        None, gt=0.0, le=50.0, description="J = V / (n D); windmilling at constant J, rpm follows the airspeed."
+    span_position: Real = Field(..., ge=0.0, le=1.0, description="fraction of the semi-span; from the root, in [0, 1].")
+    blades: Whole = Field(..., ge=2, le=12, description="count; number of blades.")
+    diameter: Real = Field(..., gt=0.0, le=20.0, description="m; rotor diameter.")
+    blade_chord: Real = Field(..., gt=0.0, le=MAX_PART, description="m; blade chord (constant along the radius).")
+    rpm: Real | None = Field(None, ge=0.0, le=1.0e5, description="rev/min; fixed rotational speed. Exclusive with advance_ratio.")
+    advance_ratio: Real | None = Field(
+        None, gt=0.0, le=50.0, description="-; J = V / (n D); windmilling at constant J, rpm follows the airspeed."
     )
-    rotor_mass: float = Field(..., gt=0.0, description="kg.")
-    nacelle_mass: float = Field(..., ge=0.0, description="kg; motor and nacelle.")
-    rotor_cg: float = Field(..., gt=0.0, description="m; rotor (propeller plane) forward of the pivot.")
-    nacelle_cg: float = Field(..., ge=0.0, description="m; motor-nacelle centre of mass forward of the pivot.")
-    pitch_frequency: float = Field(..., gt=0.0, description="Hz; non-rotating pitch frequency on a rigid wing.")
-    yaw_frequency: float = Field(..., gt=0.0, description="Hz; non-rotating yaw frequency on a rigid wing.")
-    pitch_damping: float = Field(0.0, ge=0.0, lt=1.0, description="-; damping ratio of the pitch mount.")
-    yaw_damping: float = Field(0.0, ge=0.0, lt=1.0, description="-; damping ratio of the yaw mount.")
-    rotation: Literal["cw", "ccw"] = Field("cw", description="sense of rotation seen from behind.")
-    rotor_polar_inertia: float | None = Field(
-        None, gt=0.0, description="kg m^2; I_x. Default 2/9 m_rotor R^2: blades hold 2/3 of the mass, as uniform rods."
+    rotor_mass: Real = Field(..., gt=0.0, le=MAX_MASS, description="kg; rotor (blades and hub).")
+    nacelle_mass: Real = Field(..., ge=0.0, le=MAX_MASS, description="kg; motor and nacelle.")
+    rotor_cg: Real = Field(..., gt=0.0, le=MAX_PART, description="m; rotor (propeller plane) forward of the pivot.")
+    nacelle_cg: Real = Field(..., ge=0.0, le=MAX_PART, description="m; motor-nacelle centre of mass forward of the pivot.")
+    pitch_frequency: Real = Field(..., gt=0.0, le=1000.0, description="Hz; non-rotating pitch frequency on a rigid wing.")
+    yaw_frequency: Real = Field(..., gt=0.0, le=1000.0, description="Hz; non-rotating yaw frequency on a rigid wing.")
+    pitch_damping: Real = Field(0.0, ge=0.0, lt=1.0, description="-; damping ratio of the pitch mount.")
+    yaw_damping: Real = Field(0.0, ge=0.0, lt=1.0, description="-; damping ratio of the yaw mount.")
+    rotation: Literal["cw", "ccw"] = Field("cw", description="-; sense of rotation seen from behind.")
+    rotor_polar_inertia: Real | None = Field(
+        None, gt=0.0, le=MAX_INERTIA, description="kg m^2; I_x. Default 2/9 m_rotor R^2: blades hold 2/3 of the mass, as uniform rods."
     )
-    nacelle_inertia: float | None = Field(
-        None, ge=0.0, description="kg m^2; nacelle pitch/yaw inertia about its own CG. Default m L^2/12, slender body from pivot to 2 x nacelle_cg."
+    nacelle_inertia: Real | None = Field(
+        None, ge=0.0, le=MAX_INERTIA, description="kg m^2; nacelle pitch/yaw inertia about its own CG. Default m L^2/12, slender body from pivot to 2 x nacelle_cg."
     )
-    pivot_offset_aft: float = Field(0.0, description="m; pivot aft of the elastic axis (negative: forward).")
-    pivot_offset_up: float = Field(0.0, description="m; pivot above the elastic axis.")
-    blade_lift_curve_slope: float = Field(2.0 * math.pi, gt=0.0, le=20.0, description="1/rad; blade section lift slope.")
+    pivot_offset_aft: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; pivot aft of the elastic axis (negative: forward).")
+    pivot_offset_up: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; pivot above the elastic axis.")
+    blade_lift_curve_slope: Real = Field(2.0 * math.pi, gt=0.0, le=20.0, description="1/rad; blade section lift slope.")
 
     @model_validator(mode="after")
     def _check(self) -> "Propeller":
-        _fraction(self.span_position, "span_position")
-        if (self.rpm is None) == (self.advance_ratio is None):
-            raise ValueError("give exactly one of 'rpm' (fixed) and 'advance_ratio' (windmilling)")
+        problems = []
+        if self.rpm is None and self.advance_ratio is None:
+            problems.append(((), None, "give exactly one of 'rpm' (fixed, rev/min) and 'advance_ratio' (windmilling); neither is given"))
+        elif self.rpm is not None and self.advance_ratio is not None:
+            problems.append((("advance_ratio",), self.advance_ratio,
+                             "give exactly one of 'rpm' (fixed, rev/min) and 'advance_ratio' (windmilling), not both"))
         if self.blade_chord >= self.diameter / 2:
-            raise ValueError(f"blade_chord {self.blade_chord} m must be smaller than the radius {self.diameter / 2} m")
+            problems.append((("blade_chord",), self.blade_chord, f"must be smaller than the radius {self.diameter / 2:g} m"))
+        if problems:
+            raise problems_error(problems)
         return self
+
+    @property
+    def rotor_plane(self) -> float:
+        """m; position of the rotor plane aft of the elastic axis (negative: forward)."""
+        return self.pivot_offset_aft - self.rotor_cg
 
 
 class Analysis(Strict):
     """Solver settings."""
 
-    tracked_modes: int = Field(10, ge=1, le=500, description="number of lowest structural modes tracked in the sweep.")
-    reduced_modes: int | None = Field(
-        None, ge=1, description="optional: project the structure on this many in-vacuo modes (None: full model)."
+    tracked_modes: Whole = Field(10, ge=1, le=500, description="count; number of lowest structural modes tracked in the sweep.")
+    reduced_modes: Whole | None = Field(
+        None, ge=1, le=100000, description="count; optional: project the structure on this many in-vacuo modes (None: full model)."
     )
-    speed_tolerance: float = Field(0.01, gt=0.0, le=10.0, description="m/s; critical speeds are refined to this.")
+    speed_tolerance: Real = Field(0.01, gt=0.0, le=10.0, description="m/s; critical speeds are refined to this.")
 
 
 class Model(Strict):
     """A dpflutter model file."""
 
-    name: str = Field("unnamed", description="free text.")
-    flight: Flight
-    wing: Wing
-    propellers: tuple[Propeller, ...] = Field((), description="list of propellers (Reed's model).")
-    analysis: Analysis = Field(default_factory=Analysis, description="solver settings.")
+    name: Text = Field("unnamed", description="text; free text.")
+    flight: Flight = Field(..., description="-; flight condition and airspeed sweep.")
+    wing: Wing = Field(..., description="-; the wing.")
+    propellers: Annotated[tuple[Propeller, ...], BeforeValidator(_no_empty_list)] = Field(
+        (), description="-; list of propellers (Reed's model)."
+    )
+    analysis: Analysis = Field(default_factory=Analysis, description="-; solver settings.")
 
     @model_validator(mode="after")
     def _check(self) -> "Model":
+        problems = []
+        span = self.wing.semi_span
         for i, p in enumerate(self.propellers):
-            if p.diameter / 2 > 2 * self.wing.semi_span:
-                raise ValueError(f"propellers[{i}].diameter {p.diameter} m is out of scale with the semi-span")
+            if p.diameter / 2 > 2 * span:
+                problems.append((("propellers", i, "diameter"), p.diameter,
+                                 f"out of scale with the semi-span {span:g} m (radius > 2 x semi-span)"))
+        for (i, j), distance in overlapping_propellers(self).items():
+            a, b = self.propellers[i], self.propellers[j]
+            problems.append((("propellers", j), None,
+                             f"its disc intersects the disc of propellers[{i}] in the same rotor plane: hubs {distance:.4g} m "
+                             f"apart, less than the sum of the radii {a.diameter / 2 + b.diameter / 2:.4g} m (blades would strike); "
+                             "move it along the span or stagger the rotor planes by more than a blade chord"))
+        reduced = self.analysis.reduced_modes
+        dofs = 12 * self.wing.elements + 2 * len(self.propellers)
+        if reduced is not None and reduced > dofs:
+            problems.append((("analysis", "reduced_modes"), reduced, f"must be <= the {dofs} structural degrees of freedom of the model"))
+        if problems:
+            raise problems_error(problems)
         return self
+
+
+#: Hubs closer than this (m) are one station: co-located propellers are allowed (issue 4).
+COLOCATED = 1e-9
+
+
+def _hub_distance(a: Propeller, b: Propeller, semi_span: float) -> float:
+    return math.hypot((a.span_position - b.span_position) * semi_span, a.pivot_offset_up - b.pivot_offset_up)
+
+
+def same_plane(a: Propeller, b: Propeller) -> bool:
+    """Rotor planes closer than the larger blade chord: the blades sweep the same slice of air."""
+    return abs(a.rotor_plane - b.rotor_plane) < max(a.blade_chord, b.blade_chord)
+
+
+def overlapping_propellers(model: Model) -> dict[tuple[int, int], float]:
+    """Pairs (i, j), i < j, whose discs intersect in one rotor plane, with their hub distance (m).
+
+    Rule (docs/reliability.md): rotor planes closer than the larger blade chord and hubs closer
+    than the sum of the radii, but not at the same point. Co-located propellers (hubs within
+    :data:`COLOCATED`) are allowed: issue 4 requires that propellers at one station work (the
+    model superposes them); :func:`colocated_propellers` lists them for a warning.
+    """
+    out = {}
+    props = model.propellers
+    for i in range(len(props)):
+        for j in range(i + 1, len(props)):
+            a, b = props[i], props[j]
+            d = _hub_distance(a, b, model.wing.semi_span)
+            if same_plane(a, b) and COLOCATED < d < a.diameter / 2 + b.diameter / 2:
+                out[(i, j)] = d
+    return out
+
+
+def colocated_propellers(model: Model) -> list[tuple[int, int]]:
+    """Pairs (i, j), i < j, with the same hub and rotor plane (allowed; the loader warns)."""
+    props = model.propellers
+    return [
+        (i, j)
+        for i in range(len(props))
+        for j in range(i + 1, len(props))
+        if same_plane(props[i], props[j]) and _hub_distance(props[i], props[j], model.wing.semi_span) <= COLOCATED
+    ]
 
 
 Case = Annotated[str, Literal["coupled", "wing-only", "propellers-only"]]
