@@ -1,0 +1,160 @@
+"""Hypothesis strategies shared by the reliability tests: valid model files as plain data.
+
+``valid_models()`` draws dicts that the loader must accept: every key optional in the schema is
+sometimes left out, tapered properties are sometimes [root, tip], propellers use rpm or advance
+ratio, and propellers whose discs would intersect are staggered into different rotor planes.
+Sizes are small (1-4 elements, 2-5 speeds) so that analysing a model takes milliseconds.
+"""
+
+from __future__ import annotations
+
+import math
+
+from hypothesis import strategies as st
+
+from dpflutter.errors import ModelError
+
+
+def log_uniform(lo: float, hi: float) -> st.SearchStrategy[float]:
+    return st.floats(math.log10(lo), math.log10(hi)).map(lambda e: float(f"{10.0 ** e:.6g}"))
+
+
+def real(lo: float, hi: float) -> st.SearchStrategy[float]:
+    return st.floats(lo, hi, allow_nan=False, allow_infinity=False).map(lambda v: float(f"{v:.6g}"))
+
+
+def tapered(lo: float, hi: float, scale=real) -> st.SearchStrategy:
+    one = scale(lo, hi)
+    return st.one_of(one, st.lists(one, min_size=2, max_size=2))
+
+
+@st.composite
+def flights(draw, max_points: int = 5) -> dict:
+    out: dict = {}
+    if draw(st.booleans()):
+        out["altitude"] = draw(real(0.0, 10000.0))
+    else:
+        out["density"] = draw(real(0.3, 1.3))
+    lo = draw(st.sampled_from([0.0, 1.0, 10.0, 30.0]))
+    out["speed_range"] = [lo, lo + draw(real(5.0, 250.0))]
+    out["speed_points"] = draw(st.integers(2, max_points))
+    return out
+
+
+@st.composite
+def point_masses(draw) -> dict:
+    out = {"span_position": draw(real(0.0, 1.0)), "mass": draw(real(0.1, 50.0))}
+    if draw(st.booleans()):
+        out["chord_position"] = draw(real(0.0, 1.0))
+        out["vertical_offset"] = draw(real(-0.3, 0.3))
+        out["inertia"] = [draw(real(0.0, 2.0)) for _ in range(3)]
+    return out
+
+
+@st.composite
+def wings(draw, max_elements: int = 4, damping_free: bool = False) -> dict:
+    ea = draw(real(0.25, 0.6))
+    cg = draw(real(0.25, 0.6))
+    out: dict = {
+        "semi_span": draw(real(1.0, 20.0)),
+        "elements": draw(st.integers(1, max_elements)),
+        "chord": draw(tapered(0.3, 3.0)),
+        "elastic_axis": ea,
+        "center_of_gravity": cg,
+        "mass_per_length": draw(tapered(1.0, 100.0)),
+        "radius_of_gyration": float(f"{abs(cg - ea) + draw(real(0.05, 0.4)):.6g}"),
+    }
+    if draw(st.booleans()):
+        out["aerodynamic_center"] = draw(real(0.2, 0.3))
+    if draw(st.integers(0, 4)) == 0:
+        d = [draw(log_uniform(1e5, 1e9)), draw(log_uniform(1e4, 1e8)), draw(log_uniform(1e4, 1e8)),
+             draw(log_uniform(1e3, 1e7)), draw(log_uniform(1e3, 1e7)), draw(log_uniform(1e4, 1e9))]
+        out["stiffness_matrix"] = [[d[i] if i == j else 0.0 for j in range(6)] for i in range(6)]
+    else:
+        out["bending_stiffness"] = draw(tapered(1e3, 1e8, log_uniform))
+        out["torsional_stiffness"] = draw(tapered(1e3, 1e8, log_uniform))
+        if draw(st.booleans()):
+            out["chordwise_bending_stiffness"] = draw(tapered(1e4, 1e9, log_uniform))
+    out["point_masses"] = draw(st.lists(point_masses(), max_size=2))
+    return out
+
+
+@st.composite
+def propellers(draw, damping_free: bool = False) -> dict:
+    diameter = draw(real(0.3, 2.5))
+    out: dict = {
+        "span_position": draw(real(0.0, 1.0)),
+        "blades": draw(st.integers(2, 6)),
+        "diameter": diameter,
+        "blade_chord": float(f"{diameter / 2 * draw(real(0.03, 0.3)):.6g}"),
+        "rotor_mass": draw(real(0.5, 20.0)),
+        "nacelle_mass": draw(real(0.0, 60.0)),
+        "rotor_cg": draw(real(0.2, 1.5)),
+        "nacelle_cg": draw(real(0.0, 1.2)),
+        "pitch_frequency": draw(real(2.0, 20.0)),
+        "yaw_frequency": draw(real(2.0, 20.0)),
+    }
+    if draw(st.booleans()):
+        out["rpm"] = draw(real(0.0, 3000.0))
+    else:
+        out["advance_ratio"] = draw(real(0.5, 4.0))
+    if not damping_free and draw(st.booleans()):
+        out["pitch_damping"] = draw(real(0.0, 0.05))
+        out["yaw_damping"] = draw(real(0.0, 0.05))
+    if draw(st.booleans()):
+        out["rotation"] = draw(st.sampled_from(["cw", "ccw"]))
+        out["pivot_offset_aft"] = draw(real(-0.3, 0.3))
+        out["pivot_offset_up"] = draw(real(-0.3, 0.3))
+    return out
+
+
+def _plane(p: dict) -> float:
+    return p.get("pivot_offset_aft", 0.0) - p["rotor_cg"]
+
+
+def _stagger(props: list[dict], semi_span: float) -> list[dict]:
+    """Move propellers whose discs would intersect into separate rotor planes (issue 7 rule)."""
+    for j, b in enumerate(props):
+        clash = [
+            a for a in props[:j]
+            if math.hypot((a["span_position"] - b["span_position"]) * semi_span,
+                          a.get("pivot_offset_up", 0.0) - b.get("pivot_offset_up", 0.0)) < (a["diameter"] + b["diameter"]) / 2
+        ]
+        if clash:
+            chord = max(p["blade_chord"] for p in props)
+            b["pivot_offset_aft"] = float(f"{b['rotor_cg'] + max(_plane(a) for a in props[:j]) + chord + 0.1:.6g}")
+    return props
+
+
+@st.composite
+def valid_models(draw, max_elements: int = 4, max_points: int = 5, max_propellers: int = 2,
+                 damping_free: bool = False) -> dict:
+    wing = draw(wings(max_elements))
+    out: dict = {"flight": draw(flights(max_points)), "wing": wing}
+    props = draw(st.lists(propellers(damping_free), max_size=max_propellers))
+    if props or draw(st.booleans()):
+        out["propellers"] = _stagger(props, wing["semi_span"])
+    if draw(st.booleans()):
+        out["name"] = draw(st.text(max_size=30))
+    return out
+
+
+def assert_documented_refusal(exc: ModelError, source: str) -> None:
+    """A refusal is a ModelError whose problems are non-empty single lines naming the source."""
+    assert exc.problems, "a ModelError must list at least one problem"
+    for line in exc.problems:
+        assert isinstance(line, str) and line.strip()
+        assert "\n" not in line and "\r" not in line, line
+        assert line.startswith(source), line
+        assert "Traceback" not in line
+
+
+#: Outcome counts of every fuzzed input, per test; printed at the end of the run (conftest.py).
+COUNTS: dict[str, dict[str, int]] = {}
+
+
+def count(test: str, outcome: str) -> None:
+    """Record one fuzzed input: outcome 'accepted', 'refused' or 'crashed'."""
+    row = COUNTS.setdefault(test, {"tried": 0, "accepted": 0, "refused": 0, "crashed": 0})
+    row["tried"] += 1
+    row[outcome] += 1

@@ -1,0 +1,273 @@
+"""Fuzzing the model loader: it accepts a model or refuses it with ModelError, nothing else.
+
+Truth: issue 7 ("the loader either accepts or refuses with the documented error, never
+crashes"). The documented error is :class:`dpflutter.errors.ModelError` whose ``problems`` are
+non-empty single lines beginning with the file name. Inputs: valid models drawn by
+``reliability_strategies``, the same with hostile values planted anywhere (wrong types, NaN,
+inf, huge and tiny numbers, unicode, nested lists and mappings, deleted and unknown keys),
+mutated YAML text (lines deleted, duplicated, characters inserted, truncation), arbitrary
+unicode text and arbitrary bytes. Budgets are fixed and the runs derandomised, so CI sees the
+same inputs every time; the figures are printed at the end of the run (conftest.py) and
+quoted in docs/reliability.md.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import tempfile
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from reliability_strategies import assert_documented_refusal, count, valid_models
+
+from dpflutter.errors import ModelError
+from dpflutter.model.load import load_model, model_from_data, parse_text
+from dpflutter.model.schema import Model
+
+
+def fuzz(examples: int):
+    return settings(max_examples=examples, deadline=None, derandomize=True, database=None,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+SOURCE = "fuzz.yaml"
+
+hostile_scalars = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(),
+    st.integers(min_value=10**18, max_value=10**400),
+    st.integers(max_value=-(10**18), min_value=-(10**400)),
+    st.floats(),  # includes nan, inf, -0.0, subnormals
+    st.sampled_from([float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 5e-324, 0.0, -1.0, 1e-300]),
+    st.text(max_size=20),
+    st.sampled_from(["12", "7e5", " 3.5 ", "1_000", "0x10", "nan", "inf", "yes", "1e999", "𝟙𝟚", "٣", "½", "", " "]),
+    st.binary(max_size=8),
+)
+hostile_values = st.recursive(
+    hostile_scalars,
+    lambda inner: st.one_of(st.lists(inner, max_size=7), st.dictionaries(st.text(max_size=8), inner, max_size=4)),
+    max_leaves=12,
+)
+
+
+def _paths(data, prefix=()):
+    """Every path to a value in nested dicts/lists."""
+    yield prefix
+    if isinstance(data, dict):
+        for k, v in data.items():
+            yield from _paths(v, prefix + (k,))
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            yield from _paths(v, prefix + (i,))
+
+
+@st.composite
+def mutated_models(draw):
+    data = draw(valid_models())
+    for _ in range(draw(st.integers(1, 4))):
+        paths = [p for p in _paths(data) if p]
+        path = draw(st.sampled_from(paths))
+        parent = data
+        for part in path[:-1]:
+            parent = parent[part]
+        action = draw(st.sampled_from(["replace", "replace", "replace", "delete", "unknown", "scale"]))
+        if action == "replace":
+            parent[path[-1]] = draw(hostile_values)
+        elif action == "delete":
+            del parent[path[-1]]
+        elif action == "unknown" and isinstance(parent, dict):
+            parent[draw(st.text(min_size=1, max_size=12))] = draw(hostile_scalars)
+        elif action == "scale":
+            value = parent[path[-1]]
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                factor = draw(st.sampled_from([-1, 0, 1e-12, 1e12, 1e300, 10**30]))
+                parent[path[-1]] = value * factor
+    return data
+
+
+def _finite_numbers(value) -> bool:
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, dict):
+        return all(_finite_numbers(v) for v in value.values())
+    if isinstance(value, (list, tuple)):
+        return all(_finite_numbers(v) for v in value)
+    return True
+
+
+def check_data(test: str, data, source: str = SOURCE, lines=None) -> Model | None:
+    """Validate; count the outcome; fail on anything but acceptance or a documented refusal."""
+    try:
+        model = model_from_data(data, source, lines)
+    except ModelError as exc:
+        count(test, "refused")
+        assert_documented_refusal(exc, source)
+        return None
+    except Exception:
+        count(test, "crashed")
+        raise
+    count(test, "accepted")
+    assert isinstance(model, Model)
+    assert _finite_numbers(model.model_dump()), "an accepted model holds only finite numbers"
+    return model
+
+
+def check_text(test: str, text: str) -> Model | None:
+    try:
+        data, lines = parse_text(text, SOURCE)
+    except ModelError as exc:
+        count(test, "refused")
+        assert_documented_refusal(exc, SOURCE)
+        return None
+    except Exception:
+        count(test, "crashed")
+        raise
+    return check_data(test, data, SOURCE, lines)
+
+
+@pytest.fixture(scope="module")
+def folder():
+    with tempfile.TemporaryDirectory() as name:
+        yield Path(name)
+
+
+def check_file(test: str, path: Path, content: bytes) -> Model | None:
+    path.write_bytes(content)
+    try:
+        model = load_model(path)
+    except ModelError as exc:
+        count(test, "refused")
+        assert_documented_refusal(exc, str(path))
+        return None
+    except Exception:
+        count(test, "crashed")
+        raise
+    count(test, "accepted")
+    return model
+
+
+@fuzz(60)
+@given(valid_models())
+def test_valid_models_are_accepted(data):
+    text = yaml.safe_dump(data, allow_unicode=True, sort_keys=False)
+    assert check_text("valid models (YAML text)", text) is not None, text
+    assert check_data("valid models (data)", copy.deepcopy(data)) is not None
+
+
+@fuzz(400)
+@given(mutated_models())
+def test_mutated_models_are_accepted_or_refused(data):
+    check_data("mutated models (data)", data)
+
+
+@fuzz(150)
+@given(mutated_models())
+def test_mutated_models_through_yaml_text(data):
+    try:
+        text = yaml.safe_dump(data, allow_unicode=True)
+    except yaml.YAMLError:
+        return  # PyYAML cannot write some values (e.g. bytes keys); nothing to load
+    check_text("mutated models (YAML text)", text)
+
+
+@st.composite
+def mutated_texts(draw):
+    text = yaml.safe_dump(draw(valid_models()), sort_keys=False)
+    lines = text.splitlines(keepends=True)
+    for _ in range(draw(st.integers(1, 3))):
+        if not lines:
+            break
+        i = draw(st.integers(0, len(lines) - 1))
+        action = draw(st.sampled_from(["delete", "duplicate", "insert", "indent", "truncate", "swap"]))
+        if action == "delete":
+            del lines[i]
+        elif action == "duplicate":
+            lines.insert(i, lines[i])
+        elif action == "insert":
+            at = draw(st.integers(0, len(lines[i])))
+            lines[i] = lines[i][:at] + draw(st.text(min_size=1, max_size=4)) + lines[i][at:]
+        elif action == "indent":
+            lines[i] = draw(st.sampled_from(["  ", "\t", " "])) + lines[i]
+        elif action == "truncate":
+            lines = lines[: i + 1]
+            lines[-1] = lines[-1][: draw(st.integers(0, len(lines[-1])))]
+        elif action == "swap" and len(lines) > 1:
+            j = draw(st.integers(0, len(lines) - 1))
+            lines[i], lines[j] = lines[j], lines[i]
+    return "".join(lines)
+
+
+@fuzz(250)
+@given(mutated_texts())
+def test_mutated_yaml_text_is_accepted_or_refused(text):
+    check_text("mutated YAML text", text)
+
+
+@fuzz(150)
+@given(st.text(st.characters(blacklist_categories=("Cs",)), max_size=200))
+def test_arbitrary_text_files(folder, text):
+    check_file("arbitrary unicode files", folder / "model.yaml", text.encode("utf-8"))
+
+
+@fuzz(100)
+@given(st.binary(max_size=200))
+def test_arbitrary_byte_files(folder, content):
+    check_file("arbitrary byte files", folder / "model.yaml", content)
+
+
+# ----------------------------------------------------------------------------------------------
+# Hostile documents that random generation would rarely hit.
+
+BASE = Path("examples/p2006t.yaml").read_text()
+
+HOSTILE = {
+    "billion laughs": "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
+        f"{c}: &{c} [{', '.join(['*' + p] * 9)}]\n" for p, c in zip("abcdefgh", "bcdefghi")
+    ) + "flight: *i\nwing: *i\n",
+    "recursive alias (sequence)": "flight: &x [*x]\nwing: {}\n",
+    "recursive alias (mapping)": "flight: &x {a: *x}\nwing: {}\n",
+    "deep nesting": "flight: " + "[" * 5000 + "]" * 5000 + "\n",
+    "deep mapping": "wing: " + "{a: " * 3000 + "1" + "}" * 3000 + "\n",
+    "list key": "? [a, b]\n: 1\n",
+    "mapping key": "? {a: 1}\n: 1\n",
+    "python tag": "flight: !!python/object/apply:os.system ['true']\n",
+    "binary tag": "wing: !!binary aGVsbG8=\n",
+    "timestamp": BASE.replace("altitude: 2440", "altitude: 2001-12-14"),
+    "NUL byte": "flight: \x00\n",
+    "BOM": "\ufeff" + BASE,
+    "merge keys": BASE + "extra: &p {blades: 3}\n",
+    "two documents": BASE + "---\n" + BASE,
+    "only a comment": "# nothing\n",
+    "top-level list": "- 1\n- 2\n",
+    "top-level number": "3.5\n",
+    "YAML 1.1 booleans": BASE.replace("blades: 3", "blades: yes"),
+    "huge exponent": BASE.replace("semi_span: 5.7", "semi_span: 1e999"),
+    "many propellers": BASE.split("propellers:")[0] + "propellers: " + "[1, " * 0 + "[" + ", ".join(["{}"] * 20000) + "]\n",
+}
+
+
+@pytest.mark.parametrize("name", HOSTILE)
+def test_hostile_documents(folder, name):
+    model = check_file(f"hostile documents", folder / "hostile.yaml", HOSTILE[name].encode("utf-8"))
+    if name == "BOM":
+        assert model is not None
+
+
+def test_file_problems_are_one_line_each(folder):
+    for name, content in {"empty.yaml": b"", "blank.yaml": b"  \n\n", "latin1.yaml": "chord: \xe9".encode("latin-1")}.items():
+        check_file("unreadable and empty files", folder / name, content)
+    for path in (folder / "missing.yaml", folder):
+        with pytest.raises(ModelError) as info:
+            load_model(path)
+        count("unreadable and empty files", "refused")
+        assert_documented_refusal(info.value, str(path))
+    big = folder / "big.yaml"
+    big.write_bytes(b"# padding\n" * 1_100_000)
+    with pytest.raises(ModelError, match="too large for a model file"):
+        load_model(big)
+    count("unreadable and empty files", "refused")
