@@ -17,6 +17,7 @@ from dpflutter.coupling.system import air_density, build_system
 from dpflutter.model.schema import Model
 from dpflutter.solve.critical import Crossing, divergence_crossings, first_onset, flutter_crossings
 from dpflutter.solve.parametric import ParametricMatrix
+from dpflutter.solve.search import first_onsets
 from dpflutter.solve.tracking import eigenvalues, track, upper_half
 from dpflutter.structure.modes import Modes, natural_modes
 
@@ -114,16 +115,21 @@ class Problem:
             return self.system.state_matrix()
         from dpflutter.solve.reduction import modal_reduction
 
-        return modal_reduction(self.system, self.vacuum_modes, reduced).state_matrix()
+        return modal_reduction(self.system, self.vacuum_modes.shapes, reduced).state_matrix()
 
     @cached_property
     def vacuum_modes(self) -> Modes:
         vac = build_system(self.model, self.case, density=0.0)
         return natural_modes(vac.matrix("stiffness", 0.0), vac.mass, vac.labels)
 
-    def start_roots(self) -> tuple[np.ndarray, list[str]]:
-        """Roots at U = 0 of the lowest tracked modes (ascending frequency), and their names."""
-        roots = upper_half(eigenvalues(self.matrix, np.array([0.0]))[0])
+    def start_roots(self, roots0: np.ndarray | None = None) -> tuple[np.ndarray, list[str]]:
+        """Roots at U = 0 of the lowest tracked modes (ascending frequency), and their names.
+
+        roots0: all eigenvalues at U = 0 (1/s), if already computed.
+        """
+        if roots0 is None:
+            roots0 = eigenvalues(self.matrix, np.array([0.0]))[0]
+        roots = upper_half(roots0)
         scale = np.abs(roots).max() if roots.size else 1.0
         modes = roots[roots.imag > OSCILLATORY * scale]
         modes = modes[np.argsort(modes.imag)][: self.model.analysis.tracked_modes]
@@ -141,16 +147,19 @@ def analyze(model: Model, case: str = "coupled", speeds: np.ndarray | None = Non
     return solve(problem, speeds)
 
 
+def _sweep_speeds(model: Model) -> np.ndarray:
+    """The model's sweep grid, m/s: ``flight.speed_points`` uniform speeds over ``speed_range``."""
+    lo, hi = model.flight.speed_range
+    return np.linspace(lo, hi, model.flight.speed_points)
+
+
 def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     """:func:`analyze` on a prepared :class:`Problem` (reuses its matrices)."""
     model = problem.model
-    if speeds is None:
-        lo, hi = model.flight.speed_range
-        speeds = np.linspace(lo, hi, model.flight.speed_points)
-    speeds = np.asarray(speeds, dtype=float)
+    speeds = _sweep_speeds(model) if speeds is None else np.asarray(speeds, dtype=float)
     grid = np.concatenate([[0.0], speeds]) if speeds[0] > 0 else speeds
-    start, names = problem.start_roots()
     all_roots = eigenvalues(problem.matrix, grid)
+    start, names = problem.start_roots(all_roots[0] if grid[0] == 0 else None)
     tracked = track(problem.matrix, grid, start, all_roots)
     tol = model.analysis.speed_tolerance
     crossings = flutter_crossings(problem.matrix, grid, tracked, tol)
@@ -170,15 +179,42 @@ def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     )
 
 
+def search(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
+    """The first flutter and divergence onsets only, on a coarse grid (:mod:`dpflutter.solve.search`).
+
+    The result's speeds and roots are the coarse grid's; its crossings are the first onset of
+    each kind, refined to the model's speed tolerance like :func:`solve`'s.
+    """
+    model = problem.model
+    speeds = _sweep_speeds(model) if speeds is None else np.asarray(speeds, dtype=float)
+    roots0 = eigenvalues(problem.matrix, np.array([0.0]))[0]
+    start, names = problem.start_roots(roots0)
+    grid, tracked, onsets = first_onsets(problem.matrix, speeds, roots0, start, model.analysis.speed_tolerance)
+    return FlutterResult(
+        name=model.name,
+        case=problem.case,
+        density=air_density(model),
+        speeds=grid[1:],
+        roots=tracked[1:],
+        mode_names=names,
+        natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
+        crossings=sorted(onsets, key=lambda c: c.speed),
+    )
+
+
+#: The keys of :func:`critical_speeds`: the summary less the per-mode lists.
+CRITICAL_KEYS = (
+    "critical_speed", "critical_type", "critical_frequency_hz", "critical_mode",
+    "flutter_speed", "flutter_frequency_hz", "flutter_mode", "divergence_speed",
+)
+
+
 def critical_speeds(model: Model, case: str = "coupled") -> dict:
     """Critical, flutter and divergence speeds of one configuration, without the curves.
 
     The entry point of design studies: returns the JSON summary of :meth:`FlutterResult.summary`
-    less the per-mode lists. Same answer as :func:`analyze`, computed as cheaply as possible.
+    less the per-mode lists. Same answer as :func:`analyze` within the model's speed tolerance
+    (tests/test_analysis_fast.py), computed by the fast :func:`search`.
     """
-    summary = analyze(model, case).summary()
-    keep = (
-        "critical_speed", "critical_type", "critical_frequency_hz", "critical_mode",
-        "flutter_speed", "flutter_frequency_hz", "flutter_mode", "divergence_speed",
-    )
-    return {k: summary[k] for k in keep}
+    summary = search(Problem(model, case)).summary()
+    return {k: summary[k] for k in CRITICAL_KEYS}

@@ -13,12 +13,13 @@ Brent's method to the requested speed tolerance.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from scipy.optimize import brentq
 
 from dpflutter.solve.parametric import ParametricMatrix
-from dpflutter.solve.tracking import eigenvalues
+from dpflutter.solve.tracking import nearest_root
 
 #: A root counts as real when |Im| <= this share of |root| (plus an absolute floor, rad/s).
 REAL_TOLERANCE, REAL_FLOOR = 1e-7, 1e-9
@@ -57,16 +58,10 @@ def positive_real_count(roots: np.ndarray) -> np.ndarray:
     return np.sum(is_real(roots) & (roots.real > 0), axis=-1)
 
 
-def _growth(roots: np.ndarray | complex) -> np.ndarray:
+def relative_growth(roots: np.ndarray | complex) -> np.ndarray:
     """Re(root)/|root| less the noise threshold: positive means growing."""
     roots = np.asarray(roots)
     return roots.real / np.maximum(np.abs(roots), 1e-300) - GROWTH_THRESHOLD
-
-
-def _tracked_root(matrix: ParametricMatrix, u: float, u0: float, u1: float, r0: complex, r1: complex) -> complex:
-    guess = r0 + (r1 - r0) * (u - u0) / (u1 - u0)
-    roots = eigenvalues(matrix, np.array([u]))[0]
-    return roots[np.argmin(np.abs(roots - guess))]
 
 
 def flutter_crossings(
@@ -74,7 +69,7 @@ def flutter_crossings(
 ) -> list[Crossing]:
     """Every sign change of Re(root) of every oscillatory tracked root, refined to ``tolerance`` m/s."""
     out = []
-    growth = _growth(tracked)
+    growth = relative_growth(tracked)
     for mode in range(tracked.shape[1]):
         signs = growth[:, mode] > 0
         for k in np.flatnonzero(signs[1:] != signs[:-1]):
@@ -83,13 +78,25 @@ def flutter_crossings(
             if is_real(np.array([r0, r1])).any():
                 continue  # a real root crossing is a divergence, found below
 
-            def growth_at(u: float) -> float:
-                return float(_growth(_tracked_root(matrix, u, u0, u1, r0, r1)))
+            def root_at(u: float, u0=u0, u1=u1, r0=r0, r1=r1) -> complex:
+                return nearest_root(matrix, u, r0 + (r1 - r0) * (u - u0) / (u1 - u0))
 
-            speed = _refine(growth_at, u0, u1, growth[k, mode], growth[k + 1, mode], tolerance)
-            root = _tracked_root(matrix, speed, u0, u1, r0, r1)
-            out.append(Crossing("flutter", speed, abs(root.imag) / (2 * np.pi), mode, bool(signs[k + 1])))
+            bracket = (u0, u1, growth[k, mode], growth[k + 1, mode])
+            out.append(flutter_crossing(root_at, bracket, mode, bool(signs[k + 1]), tolerance))
     return out
+
+
+def flutter_crossing(
+    root_at: Callable[[float], complex], bracket: tuple, mode: int, onset: bool, tolerance: float
+) -> Crossing:
+    """Refine one flutter crossing: root of the growth of ``root_at(u)`` (the tracked root at u).
+
+    bracket: (u0, u1, growth at u0, growth at u1), speeds in m/s, growths of opposite sign.
+    """
+    u0, u1, g0, g1 = bracket
+    speed = _refine(lambda u: float(relative_growth(root_at(u))), u0, u1, g0, g1, tolerance)
+    root = root_at(speed)
+    return Crossing("flutter", speed, abs(root.imag) / (2 * np.pi), mode, onset)
 
 
 def determinant_sign(roots: np.ndarray) -> np.ndarray:
@@ -98,21 +105,31 @@ def determinant_sign(roots: np.ndarray) -> np.ndarray:
     return np.where(np.any(roots == 0, axis=-1), 0.0, np.sign(phase))
 
 
+def matrix_determinant_sign(matrix: ParametricMatrix, speeds: np.ndarray) -> np.ndarray:
+    """Sign of det A(U) at ``speeds`` from a batched LU (slogdet): a few % of an eigenvalue solve."""
+    return np.linalg.slogdet(matrix.at(np.atleast_1d(np.asarray(speeds, dtype=float))))[0]
+
+
 def divergence_crossings(
     matrix: ParametricMatrix, speeds: np.ndarray, roots: np.ndarray, tolerance: float
 ) -> list[Crossing]:
     """Every speed where a real root crosses zero (det A changes sign), refined by bisection."""
     signs = determinant_sign(roots)
     counts = positive_real_count(roots)
-    out = []
-    for k in np.flatnonzero(signs[1:] * signs[:-1] < 0):
+    return [
+        divergence_crossing(matrix, (speeds[k], speeds[k + 1], signs[k], signs[k + 1]), bool(counts[k + 1] >= counts[k]), tolerance)
+        for k in np.flatnonzero(signs[1:] * signs[:-1] < 0)
+    ]
 
-        def sign_at(u: float) -> float:
-            return float(determinant_sign(eigenvalues(matrix, np.array([u])))[0])
 
-        speed = _refine(sign_at, speeds[k], speeds[k + 1], signs[k], signs[k + 1], tolerance)
-        out.append(Crossing("divergence", speed, 0.0, None, bool(counts[k + 1] >= counts[k])))
-    return out
+def divergence_crossing(matrix: ParametricMatrix, bracket: tuple, onset: bool, tolerance: float) -> Crossing:
+    """Refine one sign change of det A(U); bracket: (u0, u1, sign at u0, sign at u1), m/s."""
+    u0, u1, s0, s1 = bracket
+
+    def sign_at(u: float) -> float:
+        return float(matrix_determinant_sign(matrix, u)[0])
+
+    return Crossing("divergence", _refine(sign_at, u0, u1, s0, s1, tolerance), 0.0, None, onset)
 
 
 def _refine(f, u0: float, u1: float, f0: float, f1: float, tolerance: float) -> float:

@@ -57,7 +57,7 @@ def _assign(predicted: np.ndarray, candidates: np.ndarray) -> tuple[np.ndarray, 
     return cols[np.argsort(rows)], clear
 
 
-def _step(
+def step(
     matrix: ParametricMatrix,
     u0: float,
     u1: float,
@@ -67,15 +67,20 @@ def _step(
     depth: int,
     budget: list[int],
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Roots at u1 continued from u0; returns (roots at u1, slope d(root)/dU at u1)."""
+    """Roots at u1 continued from u0; returns (roots at u1, slope d(root)/dU at u1).
+
+    roots0: the roots at u0 and slope their predicted d(root)/dU (1/s per m/s); candidates1: the
+    upper-half eigenvalues at u1. Ambiguous assignments halve the step (``depth`` levels so far,
+    ``budget[0]`` extra eigenvalue solves left, decremented in place).
+    """
     predicted = roots0 + slope * (u1 - u0)
     cols, clear = _assign(predicted, candidates1)
     if not clear and depth < MAX_REFINEMENT and budget[0] > 0:
         budget[0] -= 1
         um = 0.5 * (u0 + u1)
         mid = upper_half(eigenvalues(matrix, np.array([um]))[0])
-        roots_m, slope_m = _step(matrix, u0, um, roots0, slope, mid, depth + 1, budget)
-        return _step(matrix, um, u1, roots_m, slope_m, candidates1, depth + 1, budget)
+        roots_m, slope_m = step(matrix, u0, um, roots0, slope, mid, depth + 1, budget)
+        return step(matrix, um, u1, roots_m, slope_m, candidates1, depth + 1, budget)
     roots1 = candidates1[cols]
     return roots1, (roots1 - roots0) / (u1 - u0)
 
@@ -94,7 +99,7 @@ def track(
     out[0] = start
     slope = np.zeros(start.size, dtype=complex)
     for k in range(1, speeds.size):
-        out[k], slope = _step(
+        out[k], slope = step(
             matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, [STEP_BUDGET]
         )
     return out

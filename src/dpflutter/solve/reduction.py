@@ -1,0 +1,55 @@
+"""Reduced basis: project a second-order system's coordinates on a few given shapes.
+
+With q = Phi eta (Phi: n x r, typically the first r in-vacuo modes), every equation of
+M q'' + C(U) q' + K(U) q = B(U) z is premultiplied by Phi^T (Galerkin projection) and the lag
+equations z' = Zq q + Zv q' + Zz z take q = Phi eta; the lag states z are kept in full:
+
+    M_r = Phi^T M Phi,  C_r = Phi^T C Phi,  K_r = Phi^T K Phi,  B_r = Phi^T B,
+    Zq_r = Zq Phi,  Zv_r = Zv Phi,  Zz_r = Zz.
+
+No symmetry is assumed: K may be non-symmetric (the finite-volume beam), so Phi^T K Phi is not
+diagonal even on in-vacuo modes, and it is kept whole. The truncation error is not assumed
+small: measure it against the full model (tests/solve/test_reduction.py, docs/performance.md).
+Nothing here knows about wings.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dpflutter.solve.parametric import SecondOrderSystem
+
+#: Which side(s) of each block the basis multiplies: "l" Phi^T on the left, "r" Phi on the right.
+_SIDES = {
+    "stiffness": "lr",
+    "damping": "lr",
+    "lag_coupling": "l",
+    "lag_from_q": "r",
+    "lag_from_rate": "r",
+    "lag_decay": "",
+}
+
+
+def modal_reduction(system: SecondOrderSystem, shapes: np.ndarray, n: int) -> SecondOrderSystem:
+    """The system in the coordinates eta of the first ``n`` columns of ``shapes`` (q = Phi eta).
+
+    shapes: (system.n, m) basis vectors (units of q per unit eta), m >= n. Returns a
+    :class:`SecondOrderSystem` of n coordinates labelled ``mode1..moden`` and the same lag states.
+    """
+    if not 1 <= n <= shapes.shape[1]:
+        raise ValueError(f"reduced basis needs 1 <= n <= {shapes.shape[1]} shapes, got {n}")
+    phi = shapes[:, :n]
+    reduced = SecondOrderSystem(phi.T @ system.mass @ phi, system.n_lag, [f"mode{i + 1}" for i in range(n)])
+    for term in system.terms:
+        blocks = {}
+        for name, sides in _SIDES.items():
+            block = getattr(term, name)
+            if block is None:
+                continue
+            if "l" in sides:
+                block = phi.T @ block
+            if "r" in sides:
+                block = block @ phi
+            blocks[name] = block
+        reduced.add(term.coefficient, **blocks)
+    return reduced

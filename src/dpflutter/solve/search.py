@@ -1,0 +1,109 @@
+"""Fast critical-speed search: the first flutter and the first divergence onset, without the full sweep.
+
+The roots are tracked on a coarse subset of the sweep grid (every ``stride``-th speed); the first
+coarse interval where a tracked oscillatory root starts to grow (flutter) is refined by Brent's
+method on that root's growth Re(root)/|root|, the root at each trial speed being continued from
+the interval's start (:func:`dpflutter.solve.tracking.step`, with its step halving when the
+assignment is ambiguous). Divergence: the coarse intervals where det A(U) changes sign or the
+number of real unstable roots changes are searched on the sweep's own speeds by the sign of
+det A (a batched LU, cheap), and the first sign change that is an onset is bisected.
+
+Same events as :mod:`dpflutter.solve.critical` on the full grid, with one known difference:
+a flutter hump (growth positive then negative again) that starts and ends inside one coarse
+interval, or a divergence onset and recovery inside one coarse interval, are not seen. Nothing
+here knows about wings.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dpflutter.solve.critical import (
+    Crossing,
+    determinant_sign,
+    divergence_crossing,
+    flutter_crossing,
+    is_real,
+    matrix_determinant_sign,
+    positive_real_count,
+    relative_growth,
+)
+from dpflutter.solve.parametric import ParametricMatrix
+from dpflutter.solve.tracking import STEP_BUDGET, eigenvalues, step, track, upper_half
+
+#: Every COARSE_STRIDE-th speed of the sweep grid is on the coarse grid (146 points: 16 coarse).
+COARSE_STRIDE = 10
+
+
+def coarse_grid(speeds: np.ndarray, stride: int = COARSE_STRIDE) -> np.ndarray:
+    """Every ``stride``-th speed of ``speeds`` (m/s), the last one always included."""
+    index = np.unique(np.append(np.arange(0, speeds.size, stride), speeds.size - 1))
+    return speeds[index]
+
+
+def first_onsets(
+    matrix: ParametricMatrix,
+    speeds: np.ndarray,
+    roots0: np.ndarray,
+    start: np.ndarray,
+    tolerance: float,
+    stride: int = COARSE_STRIDE,
+) -> tuple[np.ndarray, np.ndarray, list[Crossing]]:
+    """Search the first flutter and divergence onsets over ``speeds`` (m/s, ascending, > 0).
+
+    roots0: all eigenvalues at U = 0 and start: the roots tracked from there (m,).
+    Returns the grid (0 and the coarse speeds), the tracked roots on it (g, m) and the onsets
+    found (at most one flutter, one divergence), refined to ``tolerance`` m/s.
+    """
+    speeds = np.asarray(speeds, dtype=float)
+    grid = np.concatenate([[0.0], coarse_grid(speeds, stride)])
+    roots = np.concatenate([roots0[None], eigenvalues(matrix, grid[1:])])
+    tracked = track(matrix, grid, start, roots)
+    found = [_first_flutter(matrix, grid, tracked, tolerance), _first_divergence(matrix, grid, roots, speeds, tolerance)]
+    return grid, tracked, [c for c in found if c is not None]
+
+
+def _first_flutter(matrix: ParametricMatrix, grid: np.ndarray, tracked: np.ndarray, tolerance: float) -> Crossing | None:
+    """The lowest flutter onset: refine every mode that starts to grow in the first such interval."""
+    growth = relative_growth(tracked)
+    positive = growth > 0
+    real = is_real(tracked)
+    rising = ~positive[:-1] & positive[1:] & ~real[:-1] & ~real[1:]
+    intervals = np.flatnonzero(rising.any(axis=1))
+    if intervals.size == 0:
+        return None
+    k = intervals[0]
+    u0, u1 = grid[k], grid[k + 1]
+    slope = (tracked[k + 1] - tracked[k]) / (u1 - u0)
+    continued = {u0: tracked[k], u1: tracked[k + 1]}  # brentq starts with both ends
+
+    def roots_at(u: float) -> np.ndarray:
+        if u not in continued:
+            candidates = upper_half(eigenvalues(matrix, np.array([u]))[0])
+            continued[u] = step(matrix, u0, u, tracked[k], slope, candidates, 0, [STEP_BUDGET])[0]
+        return continued[u]
+
+    crossings = [
+        flutter_crossing(lambda u, m=mode: roots_at(u)[m], (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
+        for mode in np.flatnonzero(rising[k])
+    ]
+    return min(crossings, key=lambda c: c.speed)
+
+
+def _first_divergence(
+    matrix: ParametricMatrix, grid: np.ndarray, roots: np.ndarray, speeds: np.ndarray, tolerance: float
+) -> Crossing | None:
+    """The lowest divergence onset, bracketed on the sweep speeds inside the suspect coarse intervals."""
+    signs = determinant_sign(roots)
+    counts = positive_real_count(roots)
+    suspect = (signs[1:] * signs[:-1] < 0) | (counts[1:] != counts[:-1])
+    for k in np.flatnonzero(suspect):
+        inner = speeds[(speeds > grid[k]) & (speeds < grid[k + 1])]
+        sub = np.concatenate([[grid[k]], inner, [grid[k + 1]]])
+        sub_signs = np.concatenate([[signs[k]], matrix_determinant_sign(matrix, inner), [signs[k + 1]]])
+        for j in np.flatnonzero(sub_signs[1:] * sub_signs[:-1] < 0):
+            before, after = positive_real_count(eigenvalues(matrix, sub[j : j + 2]))
+            if after >= before:
+                bracket = (sub[j], sub[j + 1], sub_signs[j], sub_signs[j + 1])
+                return divergence_crossing(matrix, bracket, True, tolerance)
+    return None
