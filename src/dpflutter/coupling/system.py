@@ -11,13 +11,14 @@ theta_1, psi_1, ...]; lag states z = two per aerodynamic strip. Cases:
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
 from dpflutter.aero.wagner import StripGeometry, strip_aerodynamics
 from dpflutter.coupling.propeller import add_propeller, kinematics
 from dpflutter.model.atmosphere import density as isa_density
-from dpflutter.model.schema import CASES, Model
+from dpflutter.model.schema import CASES, Model, Wing
 from dpflutter.solve.parametric import Power, SecondOrderSystem
 from dpflutter.structure.assembly import WingStructure
 from dpflutter.structure.mesh import DOFS_PER_NODE
@@ -65,9 +66,13 @@ def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, d
     base = DOFS_PER_NODE * (layout.nodes - 1)  # free DOFs start at node 1
     select[rows, 0, base + UZ] = -1.0
     select[rows, 1, base + RY] = 1.0
+    dof = base[:, None] + np.array([UZ, RY])  # (s, 2): the one q index of each strip coordinate
+    sign = np.array([-1.0, 1.0])
 
-    def to_q(blocks: np.ndarray) -> np.ndarray:  # sum_s P_s^T B_s P_s
-        return np.einsum("sai,sab,sbj->ij", select, blocks, select)
+    def to_q(blocks: np.ndarray) -> np.ndarray:  # sum_s P_s^T B_s P_s, scattered (strips share no DOF)
+        out = np.zeros((n, n))
+        out[dof[:, :, None], dof[:, None, :]] = sign[:, None] * blocks * sign[None, :]
+        return out
 
     system.mass += to_q(aero.mass)
     lag = np.zeros((n, 2 * s))
@@ -84,6 +89,13 @@ def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, d
     system.add(Power(0), lag_from_rate=from_rate)
 
 
+@lru_cache(maxsize=8)
+def wing_structure(wing: Wing) -> WingStructure:
+    """The wing's structure, cached: the system in air and in vacuo (and a study's configurations
+    that share a wing) assemble the beam once. Its matrices are not modified by the callers."""
+    return WingStructure(wing)
+
+
 def build_system(model: Model, case: str = "coupled", density: float | None = None) -> SecondOrderSystem:
     """Assemble M q'' + C(U) q' + K(U) q = B(U) z for ``case`` (see module docstring).
 
@@ -94,7 +106,7 @@ def build_system(model: Model, case: str = "coupled", density: float | None = No
     rho = air_density(model) if density is None else density
     flexible = case != "propellers-only"
     propellers = model.propellers if case != "wing-only" else ()
-    structure = WingStructure(model.wing)
+    structure = wing_structure(model.wing)
     n_wing = structure.size if flexible else 0
     labels = list(structure.labels) if flexible else []
     for i in range(len(propellers)):

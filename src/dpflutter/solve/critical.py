@@ -26,6 +26,8 @@ REAL_TOLERANCE, REAL_FLOOR = 1e-7, 1e-9
 #: A root counts as growing when Re(root)/|root| exceeds this: rounding noise on undamped
 #: roots (about 1e-13 here) must not read as flutter.
 GROWTH_THRESHOLD = 1e-9
+#: Trial speeds per batched determinant evaluation when refining a divergence bracket.
+SECTIONS = 16
 
 
 @dataclass(frozen=True)
@@ -123,13 +125,18 @@ def divergence_crossings(
 
 
 def divergence_crossing(matrix: ParametricMatrix, bracket: tuple, onset: bool, tolerance: float) -> Crossing:
-    """Refine one sign change of det A(U); bracket: (u0, u1, sign at u0, sign at u1), m/s."""
-    u0, u1, s0, s1 = bracket
+    """Refine one sign change of det A(U) to ``tolerance``; bracket: (u0, u1, sign at u0, sign at u1), m/s.
 
-    def sign_at(u: float) -> float:
-        return float(matrix_determinant_sign(matrix, u)[0])
-
-    return Crossing("divergence", _refine(sign_at, u0, u1, s0, s1, tolerance), 0.0, None, onset)
+    Multisection: each round evaluates the sign at SECTIONS interior speeds in one batched LU
+    and keeps the first sub-interval where it changes, so a 2 m/s bracket needs two rounds.
+    """
+    u0, u1, s0, _ = bracket
+    while u1 - u0 > tolerance:
+        trial = np.linspace(u0, u1, SECTIONS + 2)[1:-1]
+        changed = np.flatnonzero(matrix_determinant_sign(matrix, trial) != s0)
+        j = changed[0] if changed.size else SECTIONS
+        u0, u1 = (trial[j - 1] if j > 0 else u0), (trial[j] if j < SECTIONS else u1)
+    return Crossing("divergence", float(0.5 * (u0 + u1)), 0.0, None, onset)
 
 
 def _refine(f, u0: float, u1: float, f0: float, f1: float, tolerance: float) -> float:

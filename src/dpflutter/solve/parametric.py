@@ -40,8 +40,10 @@ class ParametricMatrix:
         """Matrices at the given speeds: (s, N, N) for an array, (N, N) for a scalar."""
         scalar = np.ndim(speeds) == 0
         u = np.atleast_1d(np.asarray(speeds, dtype=float))
-        weights = np.stack([np.broadcast_to(f(u), u.shape) for f in self.coefficients], axis=1)
-        out = np.einsum("sk,kij->sij", weights, self.matrices, optimize=True)
+        weights = np.empty((u.size, len(self.coefficients)))
+        for k, f in enumerate(self.coefficients):  # a few coefficients: the sum itself is one matmul
+            weights[:, k] = f(u)
+        out = (weights @ self.matrices.reshape(len(self.coefficients), -1)).reshape(u.shape + self.matrices.shape[1:])
         return out[0] if scalar else out
 
     def project(self, left: np.ndarray, right: np.ndarray) -> "ParametricMatrix":

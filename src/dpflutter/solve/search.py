@@ -102,7 +102,9 @@ def _first_divergence(
         sub = np.concatenate([[grid[k]], inner, [grid[k + 1]]])
         sub_signs = np.concatenate([[signs[k]], matrix_determinant_sign(matrix, inner), [signs[k + 1]]])
         for j in np.flatnonzero(sub_signs[1:] * sub_signs[:-1] < 0):
-            before, after = positive_real_count(eigenvalues(matrix, sub[j : j + 2]))
+            # from no real unstable root, the first sign change is an onset (0 -> odd count)
+            stable = counts[k] == 0 and j == np.flatnonzero(sub_signs[1:] * sub_signs[:-1] < 0)[0]
+            before, after = (0, 1) if stable else positive_real_count(eigenvalues(matrix, sub[j : j + 2]))
             if after >= before:
                 bracket = (sub[j], sub[j + 1], sub_signs[j], sub_signs[j + 1])
                 return divergence_crossing(matrix, bracket, True, tolerance)
