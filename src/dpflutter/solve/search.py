@@ -29,10 +29,14 @@ from dpflutter.solve.critical import (
     relative_growth,
 )
 from dpflutter.solve.parametric import ParametricMatrix
-from dpflutter.solve.tracking import STEP_BUDGET, eigenvalues, step, track, upper_half
+from dpflutter.solve.tracking import eigenvalues, step, track, upper_half
 
 #: Every COARSE_STRIDE-th speed of the sweep grid is on the coarse grid (146 points: 16 coarse).
 COARSE_STRIDE = 10
+#: Extra eigenvalue solves one coarse step (or one refinement trial) may spend on halving
+#: ambiguous assignments. Near-degenerate roots (identical propellers) stay ambiguous however
+#: small the step; the full sweep's larger budget buys nothing there but cost.
+SEARCH_BUDGET = 4
 
 
 def coarse_grid(speeds: np.ndarray, stride: int = COARSE_STRIDE) -> np.ndarray:
@@ -58,7 +62,7 @@ def first_onsets(
     speeds = np.asarray(speeds, dtype=float)
     grid = np.concatenate([[0.0], coarse_grid(speeds, stride)])
     roots = np.concatenate([roots0[None], eigenvalues(matrix, grid[1:])])
-    tracked = track(matrix, grid, start, roots)
+    tracked = track(matrix, grid, start, roots, SEARCH_BUDGET)
     found = [_first_flutter(matrix, grid, tracked, tolerance), _first_divergence(matrix, grid, roots, speeds, tolerance)]
     return grid, tracked, [c for c in found if c is not None]
 
@@ -78,9 +82,11 @@ def _first_flutter(matrix: ParametricMatrix, grid: np.ndarray, tracked: np.ndarr
     continued = {u0: tracked[k], u1: tracked[k + 1]}  # brentq starts with both ends
 
     def roots_at(u: float) -> np.ndarray:
+        """Tracked roots at u, continued from the nearest speed already solved (Brent's trials close in)."""
         if u not in continued:
+            near = min(continued, key=lambda v: abs(v - u))
             candidates = upper_half(eigenvalues(matrix, np.array([u]))[0])
-            continued[u] = step(matrix, u0, u, tracked[k], slope, candidates, 0, [STEP_BUDGET])[0]
+            continued[u] = step(matrix, near, u, continued[near], slope, candidates, 0, [SEARCH_BUDGET])[0]
         return continued[u]
 
     crossings = [

@@ -86,11 +86,16 @@ def step(
 
 
 def track(
-    matrix: ParametricMatrix, speeds: np.ndarray, start: np.ndarray, all_roots: np.ndarray | None = None
+    matrix: ParametricMatrix,
+    speeds: np.ndarray,
+    start: np.ndarray,
+    all_roots: np.ndarray | None = None,
+    budget: int = STEP_BUDGET,
 ) -> np.ndarray:
     """Follow the roots ``start`` (m,), given at ``speeds[0]``, over ``speeds``; returns (s, m).
 
-    all_roots: the eigenvalues at ``speeds`` if already computed (s, N).
+    all_roots: the eigenvalues at ``speeds`` if already computed (s, N). budget: the most extra
+    eigenvalue solves one step may spend on halving.
     """
     speeds = np.asarray(speeds, dtype=float)
     if all_roots is None:
@@ -100,7 +105,7 @@ def track(
     slope = np.zeros(start.size, dtype=complex)
     for k in range(1, speeds.size):
         out[k], slope = step(
-            matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, [STEP_BUDGET]
+            matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, [budget]
         )
     return out
 

@@ -1,0 +1,72 @@
+"""The fast critical-speed search against exact crossings of a system built to have them.
+
+Two uncoupled DOFs (unit masses), so the truth is known in closed form:
+- an oscillator x'' + (c0 - c1 U) x' + k x = 0: Re(root) = -(c0 - c1 U)/2, flutter exactly at
+  U = c0 / c1, frequency sqrt(k - (c0 - c1 U)^2 / 4) / (2 pi) there = sqrt(k) / (2 pi);
+- a static DOF y'' + d y' + (k0 - k1 U^2) y = 0: a real root crosses zero at U = sqrt(k0 / k1).
+"""
+
+import numpy as np
+import pytest
+
+from dpflutter.solve.critical import divergence_crossings, flutter_crossings
+from dpflutter.solve.parametric import Power, SecondOrderSystem
+from dpflutter.solve.search import coarse_grid, first_onsets
+from dpflutter.solve.tracking import eigenvalues, track, upper_half
+
+K, C0, C1 = 400.0, 2.0, 0.02  # flutter at 100 m/s, 20/(2 pi) Hz
+K0, K1, D = 900.0, 0.037, 30.0  # divergence at 155.96 m/s (not on a grid speed)
+TOLERANCE = 0.01  # m/s
+
+
+def system() -> SecondOrderSystem:
+    s = SecondOrderSystem(np.eye(2), 0, ["x", "y"])
+    s.add(Power(0), stiffness=np.diag([K, K0]), damping=np.diag([C0, D]))
+    s.add(Power(1), damping=np.diag([-C1, 0.0]))
+    s.add(Power(2), stiffness=np.diag([0.0, -K1]))
+    return s
+
+
+@pytest.fixture(scope="module")
+def searched():
+    matrix = system().state_matrix()
+    speeds = np.linspace(10.0, 300.0, 146)
+    roots0 = eigenvalues(matrix, np.array([0.0]))[0]
+    start = upper_half(roots0)
+    start = start[start.imag > 0]
+    return matrix, speeds, first_onsets(matrix, speeds, roots0, start, TOLERANCE)
+
+
+def test_coarse_grid_keeps_ends():
+    speeds = np.linspace(10.0, 300.0, 146)
+    grid = coarse_grid(speeds, 10)
+    assert grid[0] == speeds[0] and grid[-1] == speeds[-1] and grid.size == 16
+
+
+def test_flutter_onset_is_exact_within_tolerance(searched):
+    _, _, (_, _, onsets) = searched
+    flutter = [c for c in onsets if c.kind == "flutter"]
+    assert len(flutter) == 1 and flutter[0].onset
+    assert abs(flutter[0].speed - C0 / C1) <= TOLERANCE
+    assert flutter[0].frequency_hz == pytest.approx(np.sqrt(K) / (2 * np.pi), rel=1e-6)
+
+
+def test_divergence_onset_is_exact_within_tolerance(searched):
+    _, _, (_, _, onsets) = searched
+    divergence = [c for c in onsets if c.kind == "divergence"]
+    assert len(divergence) == 1 and divergence[0].onset
+    assert abs(divergence[0].speed - np.sqrt(K0 / K1)) <= TOLERANCE
+
+
+def test_search_agrees_with_the_full_grid(searched):
+    """Same onsets as tracking every speed of the grid and refining every crossing."""
+    matrix, speeds, (_, _, onsets) = searched
+    grid = np.concatenate([[0.0], speeds])
+    roots = eigenvalues(matrix, grid)
+    start = upper_half(roots[0])
+    tracked = track(matrix, grid, start[start.imag > 0], roots)
+    full = flutter_crossings(matrix, grid, tracked, TOLERANCE) + divergence_crossings(matrix, grid, roots, TOLERANCE)
+    for kind in ("flutter", "divergence"):
+        fast = min(c.speed for c in onsets if c.kind == kind)
+        slow = min(c.speed for c in full if c.kind == kind and c.onset)
+        assert abs(fast - slow) <= TOLERANCE

@@ -1,0 +1,51 @@
+"""critical_speeds (the fast search) against the full 146-point sweep on the three P2006T cases.
+
+Truth: :func:`dpflutter.analysis.analyze` tracks all 146 speeds and refines every crossing to
+the model's speed tolerance (0.01 m/s); both refine to it, so they may differ by up to about
+one tolerance: the bound is 0.02 m/s. The reference values (issue 6) are the full model's.
+"""
+
+from pathlib import Path
+
+import pytest
+
+import dpflutter
+from dpflutter.analysis import analyze, critical_speeds
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "p2006t.yaml"
+REFERENCE = {  # m/s: (divergence, flutter)
+    "wing-only": (150.51, 150.73),
+    "propellers-only": (None, 208.64),
+    "coupled": (147.58, 177.00),
+}
+BOUND = 0.02
+
+
+@pytest.fixture(scope="module")
+def model():
+    return dpflutter.load_model(EXAMPLE)
+
+
+@pytest.mark.parametrize("case", list(REFERENCE))
+def test_fast_search_matches_full_sweep(model, case):
+    full = analyze(model, case).summary()
+    fast = critical_speeds(model, case)
+    assert fast["critical_type"] == full["critical_type"]
+    assert fast["flutter_mode"] == full["flutter_mode"]
+    assert fast["critical_mode"] == full["critical_mode"]
+    for key in ("critical_speed", "flutter_speed", "divergence_speed"):
+        if full[key] is None:
+            assert fast[key] is None
+        else:
+            assert abs(fast[key] - full[key]) <= BOUND, key
+    assert abs(fast["flutter_frequency_hz"] - full["flutter_frequency_hz"]) <= 1e-3
+    divergence, flutter = REFERENCE[case]
+    assert fast["flutter_speed"] == pytest.approx(flutter, abs=BOUND)
+    assert fast["divergence_speed"] == (None if divergence is None else pytest.approx(divergence, abs=BOUND))
+
+
+def test_critical_speeds_keys(model):
+    assert set(critical_speeds(model, "propellers-only")) == {
+        "critical_speed", "critical_type", "critical_frequency_hz", "critical_mode",
+        "flutter_speed", "flutter_frequency_hz", "flutter_mode", "divergence_speed",
+    }
