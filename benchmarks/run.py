@@ -182,8 +182,13 @@ def study_parameters(count: int, seed: int = 0) -> np.ndarray:
     return lo + (hi - lo) * rng.random((count, len(STUDY_RANGES)))
 
 
-def study_chunk(args: tuple) -> list[float | None]:
-    """Critical speeds of configurations (rows of parameters); runs in a worker process."""
+def study_chunk(args: tuple) -> tuple[list[float | None], float]:
+    """Critical speeds of configurations (rows of parameters) and the CPU seconds they took.
+
+    Runs in a worker process. CPU time (``time.process_time``) is what the configurations cost
+    whatever else the machine runs; wall time also counts waiting for a shared core.
+    """
+    cpu0 = time.process_time()
     path, modes, rows = args
     base = with_reduction(dpflutter.load_model(path), modes)
     out = []
@@ -196,21 +201,23 @@ def study_chunk(args: tuple) -> list[float | None]:
             "wing": base.wing.model_copy(update=wing),
         })
         out.append(critical_speeds(model)["critical_speed"])
-    return out
+    return out, time.process_time() - cpu0
 
 
 def study_report(serial_count: int, parallel_count: int, modes: int | None, workers: int = 2) -> dict:
     path = str(EXAMPLE)
     serial_rows = study_parameters(serial_count, seed=1)
     t0 = time.perf_counter()
-    study_chunk((path, modes, serial_rows))
+    _, serial_cpu = study_chunk((path, modes, serial_rows))
     serial = time.perf_counter() - t0
     rows = study_parameters(parallel_count, seed=2)
     chunks = [(path, modes, part) for part in np.array_split(rows, 8 * workers)]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(workers) as pool:
-        results = [v for part in pool.map(study_chunk, chunks) for v in part]
+        done = list(pool.map(study_chunk, chunks))
     parallel = time.perf_counter() - t0
+    results = [v for part, _ in done for v in part]
+    cpu_per_configuration = sum(cpu for _, cpu in done) / parallel_count
     return {
         "reduced_modes": modes,
         "varied": [f"{o}.{f} in [{lo:g}, {hi:g}]" for o, f, lo, hi in STUDY_RANGES],
@@ -222,6 +229,9 @@ def study_report(serial_count: int, parallel_count: int, modes: int | None, work
         "parallel_seconds": parallel,
         "parallel_per_second": parallel_count / parallel,
         "parallel_found": int(sum(v is not None for v in results)),
+        "serial_cpu_seconds_per_configuration": serial_cpu / serial_count,
+        "parallel_cpu_seconds_per_configuration": cpu_per_configuration,
+        "cpu_bound_per_second": workers / cpu_per_configuration,
     }
 
 
@@ -262,6 +272,10 @@ def print_report(report: dict) -> None:
     print(f"\ndesign study (coupled, reduced_modes={s['reduced_modes']}; varied: {', '.join(s['varied'])})")
     print(f"  serial:    {s['serial_configurations']} configurations in {s['serial_seconds']:.2f} s = {s['serial_per_second']:.0f}/s")
     print(f"  {s['workers']} workers: {s['parallel_configurations']} configurations in {s['parallel_seconds']:.2f} s = {s['parallel_per_second']:.0f}/s")
+    print(f"  CPU per configuration: {1e3 * s['serial_cpu_seconds_per_configuration']:.2f} ms serial, "
+          f"{1e3 * s['parallel_cpu_seconds_per_configuration']:.2f} ms in the workers; "
+          f"{s['workers']} free cores would give {s['cpu_bound_per_second']:.0f}/s "
+          f"({1e4 / s['cpu_bound_per_second']:.0f} s for 10,000)")
 
 
 def main(argv: list[str] | None = None) -> int:

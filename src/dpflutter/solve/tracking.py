@@ -22,6 +22,10 @@ from dpflutter.solve.parametric import ParametricMatrix
 #: eigenvalue solves one grid step may spend on them (a true double root stays ambiguous).
 MAX_REFINEMENT = 8
 STEP_BUDGET = 24
+#: The most extra solves a whole track may spend, as a share of its grid size (plus one step's
+#: budget): near-degenerate roots (identical propellers) stay ambiguous however small the step,
+#: and without this cap they multiply the cost of a sweep (38x the floor with 16 propellers).
+TRACK_BUDGET_SHARE = 0.25
 #: An assignment is ambiguous when the distance to the chosen root exceeds this share of the
 #: distance to the nearest other root.
 AMBIGUITY = 0.4
@@ -103,10 +107,11 @@ def track(
     out = np.empty((speeds.size, start.size), dtype=complex)
     out[0] = start
     slope = np.zeros(start.size, dtype=complex)
+    total = int(TRACK_BUDGET_SHARE * speeds.size) + budget
     for k in range(1, speeds.size):
-        out[k], slope = step(
-            matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, [budget]
-        )
+        left = [min(budget, total)]
+        out[k], slope = step(matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, left)
+        total -= min(budget, total) - left[0]
     return out
 
 
