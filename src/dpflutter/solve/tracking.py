@@ -22,6 +22,10 @@ from dpflutter.solve.parametric import ParametricMatrix
 #: eigenvalue solves one grid step may spend on them (a true double root stays ambiguous).
 MAX_REFINEMENT = 8
 STEP_BUDGET = 24
+#: The most extra solves a whole track may spend, as a share of its grid size (plus one step's
+#: budget): near-degenerate roots (identical propellers) stay ambiguous however small the step,
+#: and without this cap they multiply the cost of a sweep (38x the floor with 16 propellers).
+TRACK_BUDGET_SHARE = 0.25
 #: An assignment is ambiguous when the distance to the chosen root exceeds this share of the
 #: distance to the nearest other root.
 AMBIGUITY = 0.4
@@ -57,7 +61,7 @@ def _assign(predicted: np.ndarray, candidates: np.ndarray) -> tuple[np.ndarray, 
     return cols[np.argsort(rows)], clear
 
 
-def _step(
+def step(
     matrix: ParametricMatrix,
     u0: float,
     u1: float,
@@ -67,25 +71,35 @@ def _step(
     depth: int,
     budget: list[int],
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Roots at u1 continued from u0; returns (roots at u1, slope d(root)/dU at u1)."""
+    """Roots at u1 continued from u0; returns (roots at u1, slope d(root)/dU at u1).
+
+    roots0: the roots at u0 and slope their predicted d(root)/dU (1/s per m/s); candidates1: the
+    upper-half eigenvalues at u1. Ambiguous assignments halve the step (``depth`` levels so far,
+    ``budget[0]`` extra eigenvalue solves left, decremented in place).
+    """
     predicted = roots0 + slope * (u1 - u0)
     cols, clear = _assign(predicted, candidates1)
     if not clear and depth < MAX_REFINEMENT and budget[0] > 0:
         budget[0] -= 1
         um = 0.5 * (u0 + u1)
         mid = upper_half(eigenvalues(matrix, np.array([um]))[0])
-        roots_m, slope_m = _step(matrix, u0, um, roots0, slope, mid, depth + 1, budget)
-        return _step(matrix, um, u1, roots_m, slope_m, candidates1, depth + 1, budget)
+        roots_m, slope_m = step(matrix, u0, um, roots0, slope, mid, depth + 1, budget)
+        return step(matrix, um, u1, roots_m, slope_m, candidates1, depth + 1, budget)
     roots1 = candidates1[cols]
     return roots1, (roots1 - roots0) / (u1 - u0)
 
 
 def track(
-    matrix: ParametricMatrix, speeds: np.ndarray, start: np.ndarray, all_roots: np.ndarray | None = None
+    matrix: ParametricMatrix,
+    speeds: np.ndarray,
+    start: np.ndarray,
+    all_roots: np.ndarray | None = None,
+    budget: int = STEP_BUDGET,
 ) -> np.ndarray:
     """Follow the roots ``start`` (m,), given at ``speeds[0]``, over ``speeds``; returns (s, m).
 
-    all_roots: the eigenvalues at ``speeds`` if already computed (s, N).
+    all_roots: the eigenvalues at ``speeds`` if already computed (s, N). budget: the most extra
+    eigenvalue solves one step may spend on halving.
     """
     speeds = np.asarray(speeds, dtype=float)
     if all_roots is None:
@@ -93,10 +107,11 @@ def track(
     out = np.empty((speeds.size, start.size), dtype=complex)
     out[0] = start
     slope = np.zeros(start.size, dtype=complex)
+    total = int(TRACK_BUDGET_SHARE * speeds.size) + budget
     for k in range(1, speeds.size):
-        out[k], slope = _step(
-            matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, [STEP_BUDGET]
-        )
+        left = [min(budget, total)]
+        out[k], slope = step(matrix, speeds[k - 1], speeds[k], out[k - 1], slope, upper_half(all_roots[k]), 0, left)
+        total -= min(budget, total) - left[0]
     return out
 
 
