@@ -19,3 +19,11 @@ class ModelError(DpflutterError):
 
 class AnalysisError(DpflutterError):
     """A valid model that cannot be analysed (for example too large for memory)."""
+
+
+class StudyError(DpflutterError):
+    """A design study that cannot be set up: unknown field path, bad value list, layout that does not fit."""
+
+
+class StoreError(DpflutterError):
+    """A result store that cannot be used: not a dpflutter store, or in use by another study."""

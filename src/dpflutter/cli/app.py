@@ -14,7 +14,7 @@ import click
 from dpflutter.errors import DpflutterError
 
 #: Command modules; each defines ``command`` (a click command).
-COMMANDS = ("modes", "convergence", "flutter")
+COMMANDS = ("modes", "convergence", "flutter", "sweep", "layouts")
 
 
 class Group(click.Group):

@@ -31,3 +31,25 @@ def load(path: str):
 def echo_json(data) -> None:
     """Print ``data`` as JSON on stdout."""
     click.echo(json.dumps(data, indent=2, allow_nan=False, default=float))
+
+
+def execution_options(command):
+    """``--workers``, ``--scheduler``, ``--store`` and ``--no-progress`` of the design studies."""
+    options = (
+        click.option("--workers", type=click.IntRange(1, 4096), default=None,
+                     help="Run on a local Dask cluster of N worker processes (default: serially)."),
+        click.option("--scheduler", default=None, metavar="ADDRESS",
+                     help="Run on an existing Dask scheduler, e.g. tcp://127.0.0.1:8786."),
+        click.option("--store", type=click.Path(dir_okay=False, path_type=str), default=None,
+                     help="SQLite file keeping each finished point; rerun with it to resume."),
+        click.option("--no-progress", "quiet", is_flag=True, help="No progress bar on stderr."),
+    )
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def echo_study_footer(outcome, store: str | None) -> None:
+    """One line on stderr: points computed now, reused from the store, wall time (s)."""
+    where = f" (store {store})" if store else ""
+    click.echo(f"{outcome.computed} points computed, {outcome.reused} from the store{where}, {outcome.seconds:.1f} s", err=True)

@@ -23,3 +23,29 @@ def flutter_csv(result, path: str | Path) -> Path:
                  f"{root.real:.10g}", f"{root.imag:.10g}"]
             )
     return write_text(path, buffer.getvalue())
+
+
+#: Columns of a study table: result field -> header (units).
+STUDY_COLUMNS = {
+    "critical_speed": "critical (m/s)",
+    "critical_type": "type",
+    "critical_frequency_hz": "f (Hz)",
+    "flutter_speed": "flutter (m/s)",
+    "divergence_speed": "divergence (m/s)",
+    "flutter_mode": "flutter mode",
+    "error": "error",
+}
+
+
+def study_text(frame, coordinates: list[str]) -> str:
+    """Readable table of a study DataFrame: its ``coordinates`` columns, then the main results."""
+    shown = frame[coordinates + list(STUDY_COLUMNS)].rename(columns=STUDY_COLUMNS)
+    if shown["error"].isna().all():
+        shown = shown.drop(columns="error")
+    text = shown.to_string(index=False, na_rep="-", float_format=lambda v: f"{v:.6g}")
+    return text.replace(" None", "    -")
+
+
+def study_csv(frame, path: str | Path) -> Path:
+    """Write a study DataFrame (one row per point; speeds m/s, frequencies Hz) as CSV, atomically."""
+    return write_text(path, frame.to_csv(index=False))

@@ -1,0 +1,48 @@
+"""``dpflutter sweep``: critical speeds against one model field, or a map over two (paper Fig. 7)."""
+
+from __future__ import annotations
+
+import click
+
+from dpflutter.cli.options import (
+    case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, plot_option,
+)
+from dpflutter.errors import StudyError
+from dpflutter.io.tables import study_csv, study_text
+from dpflutter.studies.sweep import parse_values, sweep
+
+
+@click.command("sweep")
+@model_argument
+@click.option("--param", "params", multiple=True, required=True, metavar="PATH",
+              help="Model field to vary, e.g. propellers[0].span_position; give it twice for a 2-D map.")
+@click.option("--values", "values", multiple=True, required=True, metavar="START:STOP:COUNT|V1,V2,...",
+              help="Values of the matching --param (inclusive linspace or a comma list), in its SI unit.")
+@case_option
+@json_option
+@click.option("--csv", "csv_file", type=click.Path(dir_okay=False, path_type=str), default=None,
+              help="Write one row per point to FILE.")
+@plot_option
+@execution_options
+def command(model_file, params, values, case, as_json, csv_file, plot_dir, workers, scheduler, store, quiet) -> None:
+    """Critical, flutter and divergence speeds over a grid of values of model fields."""
+    if len(params) != len(values):
+        raise StudyError(f"give one --values per --param (got {len(params)} --param and {len(values)} --values)")
+    if len(set(params)) != len(params):
+        raise StudyError(f"--param given twice with the same path: {', '.join(params)}")
+    grid = {path: parse_values(text) for path, text in zip(params, values)}
+    model = load(model_file)
+    result = sweep(model, grid, case, workers=workers, scheduler=scheduler, store=store, progress=not quiet)
+    echo_study_footer(result, store)
+    frame = result.to_dataframe()
+    if csv_file:
+        click.echo(f"wrote {study_csv(frame, csv_file)}", err=True)
+    if plot_dir:
+        from dpflutter.plot.studies import write_sweep
+
+        click.echo(f"wrote {write_sweep(result, plot_dir, model.name)}", err=True)
+    if as_json:
+        echo_json(result.as_dict())
+        return
+    click.echo(f"{model.name}  (case {case}, {len(frame)} points)")
+    click.echo(study_text(frame, list(result.params)))
