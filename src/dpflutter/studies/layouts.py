@@ -25,10 +25,12 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from dpflutter.errors import StudyError
 from dpflutter.model.atmosphere import speed_of_sound
@@ -140,8 +142,10 @@ class LayoutResult:
     reused: int
     seconds: float
 
-    def to_dataframe(self) -> pd.DataFrame:
+    def to_dataframe(self) -> "pd.DataFrame":
         """One row per layout: engines, diameter (m), rpm, span positions, then the result fields."""
+        import pandas as pd  # here: pandas costs 0.2 s of start-up to every command
+
         frame = pd.DataFrame({
             "engines": self.engines,
             "diameter": [m.propellers[0].diameter for m in self.models],

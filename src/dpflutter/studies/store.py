@@ -17,9 +17,10 @@ import sqlite3
 import time
 import uuid
 from pathlib import Path
-from typing import Iterable
+from typing import TYPE_CHECKING, Iterable
 
-import pandas as pd
+if TYPE_CHECKING:
+    import pandas as pd
 
 from dpflutter.errors import StoreError
 from dpflutter.model.schema import Model
@@ -27,7 +28,8 @@ from dpflutter.model.schema import Model
 #: Bumped when the row layout changes; a store of another format is refused.
 FORMAT = 1
 
-_SCHEMA = """
+_SCHEMA = f"""
+BEGIN;
 CREATE TABLE IF NOT EXISTS meta (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS points (
     key TEXT PRIMARY KEY,       -- point_key(model, case)
@@ -38,6 +40,8 @@ CREATE TABLE IF NOT EXISTS points (
     run TEXT NOT NULL,          -- id of the study run that computed it
     finished REAL NOT NULL      -- unix time (s) when it was stored
 );
+INSERT OR IGNORE INTO meta VALUES ('format', '{FORMAT}');
+COMMIT;
 """
 
 
@@ -77,9 +81,7 @@ def _connect(path: Path, read_only: bool = False) -> sqlite3.Connection:
         if not read_only:
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=FULL")
-            db.executescript(_SCHEMA)
-            db.execute("INSERT OR IGNORE INTO meta VALUES ('format', ?)", (str(FORMAT),))
-            db.commit()
+            db.executescript(_SCHEMA)  # one transaction: a reader never sees a half-made store
         row = db.execute("SELECT value FROM meta WHERE name = 'format'").fetchone()
     except sqlite3.DatabaseError as exc:
         raise StoreError(f"{path}: not a dpflutter result store ({exc})") from None
@@ -139,13 +141,15 @@ class Store:
         self._db.commit()
 
 
-def load_store(path: str | Path) -> pd.DataFrame:
+def load_store(path: str | Path) -> "pd.DataFrame":
     """Every point of a store as a DataFrame, in the order stored.
 
     Columns: ``key``, ``case``, the study coordinates (parameter paths, or ``engines`` and
     ``placement``), the fields of :func:`dpflutter.critical_speeds` (m/s, Hz) and ``error``,
     ``run`` and ``finished`` (unix time, s). Safe to call while a study is writing.
     """
+    import pandas as pd  # here: pandas costs 0.2 s of start-up to every command
+
     path = Path(path)
     if not path.is_file():
         raise StoreError(f"{path}: no such result store")

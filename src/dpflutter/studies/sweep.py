@@ -14,10 +14,12 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from dpflutter.errors import StudyError
 from dpflutter.model.load import load_model
@@ -77,8 +79,10 @@ class SweepResult:
             array = np.array(column, dtype=object)
         return array.reshape(self.shape)
 
-    def to_dataframe(self) -> pd.DataFrame:
+    def to_dataframe(self) -> "pd.DataFrame":
         """One row per point: a column per parameter path, then the result fields."""
+        import pandas as pd  # here: pandas costs 0.2 s of start-up to every command
+
         mesh = np.meshgrid(*self.values, indexing="ij")
         frame = pd.DataFrame({p: m.ravel() for p, m in zip(self.params, mesh)})
         return pd.concat([frame, pd.DataFrame.from_records(self.records, columns=list(RESULT_FIELDS))], axis=1)
