@@ -8,8 +8,8 @@ already in the store, and duplicates within the study, are not computed again.
 On Dask, points travel in batches sized so that one task holds about ``TASK_SECONDS`` of work
 (measured on the first point, which the study process computes itself): that keeps the
 scheduler's per-task overhead small when a point takes milliseconds, and gives one point per
-task when a point takes longer. Results are identical on every backend: the same function runs
-on the same input, and each process uses one BLAS thread.
+task when a point takes longer. Workers use one BLAS thread each. Results are identical on every
+backend (tests/studies/test_backends.py): the same function runs on the same validated model.
 """
 
 from __future__ import annotations
