@@ -28,3 +28,11 @@ class AnalysisError(DpflutterError):
 
 class ModelWarning(UserWarning):
     """A valid model with something the user should know (printed as ``warning: ...``)."""
+
+
+class StudyError(DpflutterError):
+    """A design study that cannot be set up: unknown field path, bad value list, layout that does not fit."""
+
+
+class StoreError(DpflutterError):
+    """A result store that cannot be used: not a dpflutter store, or in use by another study."""
