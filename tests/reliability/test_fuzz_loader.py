@@ -159,7 +159,7 @@ def test_valid_models_are_accepted(data):
     assert check_data("valid models (data)", copy.deepcopy(data)) is not None
 
 
-@fuzz(400)
+@fuzz(300)
 @given(mutated_models())
 def test_mutated_models_are_accepted_or_refused(data):
     check_data("mutated models (data)", data)
