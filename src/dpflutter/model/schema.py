@@ -6,8 +6,8 @@ rules of every field (type, range) are declared here and nowhere else; ``docs/re
 lists them and ``docs/model-file.md`` is generated from this module. Frames and sign
 conventions: ``docs/theory.md``.
 
-Numbers are numbers: text such as ``"12"``, booleans, NaN and infinities are refused, never
-coerced. Ranges are physical where physics gives one (fractions in [0, 1], damping ratios
+Numbers are numbers: booleans, NaN, infinities and non-numeric text are refused, never
+coerced; plain decimal text (``"12"``, ``"7.0e5"``, which PyYAML writes quoted) reads as the number. Ranges are physical where physics gives one (fractions in [0, 1], damping ratios
 below 1) and otherwise generous plausibility bounds that catch typos (a 2 km chord) and keep the
 arithmetic finite; they are chosen so that every real aircraft, and far more, fits inside.
 
@@ -148,7 +148,12 @@ def _tapered_range(upper: float):
 
 
 def _no_empty_list(value: Any) -> Any:
-    """An empty YAML entry (``propellers:`` with nothing after it) means an empty list."""
+    """An empty YAML entry (``propellers:`` with nothing after it) means an empty list.
+
+    A list longer than MAX_ITEMS is refused before its items are validated one by one.
+    """
+    if isinstance(value, (list, tuple)) and len(value) > MAX_ITEMS:
+        raise PydanticCustomError("dpflutter_items", "must have at most {n} items, got {got}", {"n": MAX_ITEMS, "got": len(value)})
     return () if value is None else value
 
 
@@ -175,6 +180,7 @@ MAX_MASS_PER_LENGTH = 1.0e5  # kg/m
 MAX_MASS = 1.0e6  # kg
 MAX_INERTIA = 1.0e8  # kg m^2 (kg m per length)
 MAX_SPEED = 1000.0  # m/s
+MAX_ITEMS = 1000  # propellers, point masses
 
 
 class Strict(BaseModel):
