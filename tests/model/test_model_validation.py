@@ -67,10 +67,10 @@ CASES = {
     "NaN": (setter("propellers", 0, "rotor_mass", float("nan")), "propellers[0].rotor_mass", ["finite", "(kg)"]),
     "infinity": (setter("propellers", 0, "pivot_offset_up", float("inf")), "propellers[0].pivot_offset_up", ["finite"]),
     "huge integer": (setter("wing", "torsional_stiffness", 10**400), "wing.torsional_stiffness", ["finite", "too large"]),
-    "negative": (setter("wing", "bending_stiffness", -7e5), "wing.bending_stiffness", ["must be in (0, 1e+15] N m^2"]),
-    "tapered, bad tip": (setter("wing", "chord", [1.2, -0.1]), "wing.chord", ["tip value -0.1", "must be in (0, 50] m"]),
+    "negative": (setter("wing", "bending_stiffness", -7e5), "wing.bending_stiffness", ["bending_stiffness must be finite and > 0, and at most 1e+15 (N m^2)"]),
+    "tapered, bad tip": (setter("wing", "chord", [1.2, -0.1]), "wing.chord", ["tip value -0.1", "chord must be finite and > 0, and at most 50 m"]),
     "tapered, three values": (setter("wing", "chord", [1, 2, 3]), "wing.chord", ["number or [root, tip]", "list of 3"]),
-    "fraction > 1": (setter("wing", "elastic_axis", 1.3), "wing.elastic_axis", ["[0, 1]", "chord fraction"]),
+    "fraction > 1": (setter("wing", "elastic_axis", 1.3), "wing.elastic_axis", ["must be a fraction in [0, 1]", "chord fraction"]),
     "count too small": (setter("propellers", 0, "blades", 1), "propellers[0].blades", ["[2, 12]"]),
     "unknown key": (setter("wing", "colour", "red"), "wing.colour", ["unknown key"]),
     "misspelt key": (setter("wing", "semi_spam", 5.7), "wing.semi_spam", ["did you mean 'semi_span'"]),
@@ -164,8 +164,10 @@ def test_numbers_written_the_yaml_1_2_way_are_numbers(tmp_path):
 
 def test_duplicate_keys_and_yaml_errors(tmp_path):
     path = tmp_path / "model.yaml"
-    path.write_text(EXAMPLE.read_text().replace("  elements: 5 ", "  elements: 5\n  elements: 6 "))
-    with pytest.raises(ModelError, match=r"model.yaml:15: not a valid YAML/JSON file: duplicate key 'elements'"):
+    text = EXAMPLE.read_text().replace("  elements: 5 ", "  elements: 5\n  elements: 6 ")
+    path.write_text(text)
+    second = text.splitlines().index(next(x for x in text.splitlines() if x.startswith("  elements: 6"))) + 1
+    with pytest.raises(ModelError, match=rf"model.yaml:{second}: not a valid YAML/JSON file: duplicate key 'elements'"):
         load_model(path)
     path.write_text("wing: [1, 2\n")
     with pytest.raises(ModelError, match=r"model.yaml:2: not a valid YAML/JSON file"):

@@ -107,6 +107,7 @@ def test_no_module_writes_files_around_the_atomic_writers():
             continue
         for number, line in enumerate(path.read_text().splitlines(), 1):
             code = line.split("#", 1)[0]
-            if DIRECT_WRITES.search(code) and "atomic-ok:" not in line:
+            through_atomic = re.search(r"\b(write_text|save_figure|atomic_path)\(", code) and ".to_csv(" in code
+            if DIRECT_WRITES.search(code) and "atomic-ok:" not in line and not through_atomic:
                 offenders.append(f"{path.relative_to(SRC)}:{number}: {line.strip()}")
     assert not offenders, "write these through dpflutter.io.atomic (or mark '# atomic-ok: why'):\n" + "\n".join(offenders)

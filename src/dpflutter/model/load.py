@@ -162,7 +162,7 @@ def model_from_data(
                 value = err.get("input") if err["type"] != "missing" else None
                 problems.append(_line(source, lines, loc, value, _rule(err, loc)))
         problems.sort(key=_line_number)  # in file order; stable for equal lines
-        raise ModelError(_cap(_dedupe(problems))) from None
+        raise ModelError(_cap(_dedupe(problems), source)) from None
     except RecursionError:
         raise ModelError([f"{source}: not a valid model file: nested too deeply"]) from None
     if check_memory:
@@ -273,7 +273,8 @@ def _with_unit(rule: str, info) -> str:
 
 
 #: Rules that end in a number, after which a unit symbol reads naturally ("<= 200 m").
-_RANGES = ("must be in ", "must be >", "must be <", "root value", "tip value", "the lowest speed must be >=")
+_RANGES = ("must be in ", "must be a fraction in ", "must be >", "must be <", "root value", "tip value",
+           "the lowest speed must be >=", "chord must", "value must")
 
 
 def _bounds(info) -> str | None:
@@ -309,7 +310,10 @@ def _rule(err: dict, loc: tuple) -> str:
         hint = f": did you mean '{close[0]}'?" if close else ""
         return f"unknown key{hint} (see docs/model-file.md for the vocabulary)"
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
-        return _with_unit(_bounds(info) or err["msg"], info)
+        rule = _bounds(info) or err["msg"]
+        if rule == "must be in [0, 1]" and "fraction" in unit_of(info):
+            rule = "must be a fraction in [0, 1]"
+        return _with_unit(rule, info)
     if kind in ("model_type", "model_attributes_type", "dict_type"):
         return f"must be a mapping (key: value), got {_kind(err.get('input'))}"
     if kind in ("tuple_type", "list_type"):
@@ -332,10 +336,10 @@ def _dedupe(items: list[str]) -> list[str]:
     return list(dict.fromkeys(items))
 
 
-def _cap(items: list[str]) -> list[str]:
+def _cap(items: list[str], source: str) -> list[str]:
     if len(items) <= MAX_PROBLEMS:
         return items
-    return items[:MAX_PROBLEMS] + [f"... and {len(items) - MAX_PROBLEMS} more problems"]
+    return items[:MAX_PROBLEMS] + [f"{source}: ... and {len(items) - MAX_PROBLEMS} more problems (fix these first)"]
 
 
 def load_model(path: str | Path) -> Model:

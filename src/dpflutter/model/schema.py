@@ -23,7 +23,7 @@ import numbers
 import re
 from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
 #: Error type of a cross-field check; ``ctx["problems"]`` lists (relative path, value, rule).
@@ -70,12 +70,12 @@ def _to_int(value: Any) -> int:
     if isinstance(value, str) and _NUMBER_TEXT.fullmatch(value):
         value = float(value) if any(c in value for c in ".eE") else int(value)
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise PydanticCustomError("dpflutter_number", "must be a whole number, got {kind}", {"kind": _type_name(value)})
+        raise PydanticCustomError("dpflutter_number", "must be a whole number (an integer), got {kind}", {"kind": _type_name(value)})
     if isinstance(value, numbers.Integral):
         return int(value)
     number = _to_float(value)
     if not number.is_integer():
-        raise PydanticCustomError("dpflutter_integer", "must be a whole number, got {number}", {"number": number})
+        raise PydanticCustomError("dpflutter_integer", "must be a whole number (an integer), got {number}", {"number": number})
     return int(number)
 
 
@@ -135,12 +135,13 @@ def _tapered(value: Any) -> float | tuple[float, float]:
 def _tapered_range(upper: float):
     """After-validator: every value of a tapered property in (0, upper]."""
 
-    def check(value: float | tuple[float, float]) -> float | tuple[float, float]:
+    def check(value: float | tuple[float, float], info: ValidationInfo) -> float | tuple[float, float]:
         pairs = zip(("root value", "tip value"), value) if isinstance(value, tuple) else [("", value)]
         for where, v in pairs:
             if not 0.0 < v <= upper:
                 raise PydanticCustomError(
-                    "dpflutter_range", "{where}must be in (0, {upper}]", {"where": f"{where} {v:g} " if where else "", "upper": f"{upper:g}"}
+                    "dpflutter_range", "{where}{name} must be finite and > 0, and at most {upper}",
+                    {"where": f"{where} {v:g}: " if where else "", "name": info.field_name or "value", "upper": f"{upper:g}"},
                 )
         return value
 
@@ -159,6 +160,14 @@ def _no_empty_list(value: Any) -> Any:
 
 #: A finite real number (int or float in the file; text, booleans, NaN and inf refused).
 Real = Annotated[float, BeforeValidator(_to_float)]
+def _fraction(value: float) -> float:
+    if not 0.0 <= value <= 1.0:
+        raise PydanticCustomError("dpflutter_range", "must be a fraction in [0, 1], got {v}", {"v": f"{value:g}"})
+    return value
+
+
+#: A fraction in [0, 1] (of the chord or of the semi-span).
+Fraction = Annotated[float, BeforeValidator(_to_float), AfterValidator(_fraction)]
 #: A whole number (5 or 5.0; 5.5, text and booleans refused).
 Whole = Annotated[int, BeforeValidator(_to_int)]
 Text = Annotated[str, Field(max_length=500)]
@@ -233,10 +242,10 @@ class Flight(Strict):
 class PointMass(Strict):
     """A concentrated mass on the wing (battery, fuel, ...), paper Eq. 15."""
 
-    span_position: Real = Field(..., ge=0.0, le=1.0, description="fraction of the semi-span; from the root, in [0, 1].")
+    span_position: Fraction = Field(..., description="fraction of the semi-span; from the root, in [0, 1].")
     mass: Real = Field(..., gt=0.0, le=MAX_MASS, description="kg; the concentrated mass.")
-    chord_position: Real = Field(
-        0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge, in [0, 1]."
+    chord_position: Fraction = Field(
+        0.5, description="chord fraction; from the leading edge, in [0, 1]."
     )
     vertical_offset: Real = Field(
         0.0, ge=-MAX_PART, le=MAX_PART, description="m; height of the mass above the elastic axis."
@@ -288,9 +297,9 @@ class Wing(Strict):
         description="count; number of 3-node finite-volume beam elements (also limited by memory, docs/reliability.md).",
     )
     chord: tapered(MAX_PART) = Field(..., description="m; constant, or [root, tip] with linear taper.")
-    elastic_axis: Real = Field(0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
-    center_of_gravity: Real = Field(0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
-    aerodynamic_center: Real = Field(0.25, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
+    elastic_axis: Fraction = Field(0.5, description="chord fraction; from the leading edge.")
+    center_of_gravity: Fraction = Field(0.5, description="chord fraction; from the leading edge.")
+    aerodynamic_center: Fraction = Field(0.25, description="chord fraction; from the leading edge.")
     thickness_to_chord: Real = Field(
         0.15, gt=0.0, le=0.5, description="-; used only for the default axial and shear stiffness."
     )
@@ -380,7 +389,7 @@ def _stiffness_matrix_problem(matrix) -> str | None:
 class Propeller(Strict):
     """A propeller on a pylon, Reed's 2-DOF whirl model (paper Eqs. 17-21)."""
 
-    span_position: Real = Field(..., ge=0.0, le=1.0, description="fraction of the semi-span; from the root, in [0, 1].")
+    span_position: Fraction = Field(..., description="fraction of the semi-span; from the root, in [0, 1].")
     blades: Whole = Field(..., ge=2, le=12, description="count; number of blades.")
     diameter: Real = Field(..., gt=0.0, le=20.0, description="m; rotor diameter.")
     blade_chord: Real = Field(..., gt=0.0, le=MAX_PART, description="m; blade chord (constant along the radius).")
