@@ -244,10 +244,8 @@ def test_200_elements_are_refused_clearly_or_assembled(tmp_path):
     assert np.all(np.isfinite(structure.stiffness)) and np.all(np.isfinite(structure.mass))
 
 
-@pytest.mark.xfail(strict=False, raises=ModuleNotFoundError, reason=(
-    "analysis.py imports dpflutter.solve.reduction for analysis.reduced_modes, and that module does not "
-    "exist on main: a valid model crashes. Reported to the solver owner."))
 def test_reduced_modes_are_analysed():
+    # was a crash before solve/reduction.py landed (perf branch); kept as a regression test
     data = _extreme(lambda d: d.update(analysis={"reduced_modes": 20}))
     result = analyze(load(data))
-    assert result.roots.size
+    assert result.roots.size and np.all(np.isfinite(result.roots))
