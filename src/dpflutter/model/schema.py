@@ -6,8 +6,8 @@ rules of every field (type, range) are declared here and nowhere else; ``docs/re
 lists them and ``docs/model-file.md`` is generated from this module. Frames and sign
 conventions: ``docs/theory.md``.
 
-Numbers are numbers: text such as ``"12"``, booleans, NaN and infinities are refused, never
-coerced. Ranges are physical where physics gives one (fractions in [0, 1], damping ratios
+Numbers are numbers: booleans, NaN, infinities and non-numeric text are refused, never
+coerced; plain decimal text (``"12"``, ``"7.0e5"``, which PyYAML writes quoted) reads as the number. Ranges are physical where physics gives one (fractions in [0, 1], damping ratios
 below 1) and otherwise generous plausibility bounds that catch typos (a 2 km chord) and keep the
 arithmetic finite; they are chosen so that every real aircraft, and far more, fits inside.
 
@@ -23,7 +23,7 @@ import numbers
 import re
 from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
 #: Error type of a cross-field check; ``ctx["problems"]`` lists (relative path, value, rule).
@@ -70,12 +70,12 @@ def _to_int(value: Any) -> int:
     if isinstance(value, str) and _NUMBER_TEXT.fullmatch(value):
         value = float(value) if any(c in value for c in ".eE") else int(value)
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise PydanticCustomError("dpflutter_number", "must be a whole number, got {kind}", {"kind": _type_name(value)})
+        raise PydanticCustomError("dpflutter_number", "must be a whole number (an integer), got {kind}", {"kind": _type_name(value)})
     if isinstance(value, numbers.Integral):
         return int(value)
     number = _to_float(value)
     if not number.is_integer():
-        raise PydanticCustomError("dpflutter_integer", "must be a whole number, got {number}", {"number": number})
+        raise PydanticCustomError("dpflutter_integer", "must be a whole number (an integer), got {number}", {"number": number})
     return int(number)
 
 
@@ -135,12 +135,13 @@ def _tapered(value: Any) -> float | tuple[float, float]:
 def _tapered_range(upper: float):
     """After-validator: every value of a tapered property in (0, upper]."""
 
-    def check(value: float | tuple[float, float]) -> float | tuple[float, float]:
+    def check(value: float | tuple[float, float], info: ValidationInfo) -> float | tuple[float, float]:
         pairs = zip(("root value", "tip value"), value) if isinstance(value, tuple) else [("", value)]
         for where, v in pairs:
             if not 0.0 < v <= upper:
                 raise PydanticCustomError(
-                    "dpflutter_range", "{where}must be in (0, {upper}]", {"where": f"{where} {v:g} " if where else "", "upper": f"{upper:g}"}
+                    "dpflutter_range", "{where}{name} must be finite and > 0, and at most {upper}",
+                    {"where": f"{where} {v:g}: " if where else "", "name": info.field_name or "value", "upper": f"{upper:g}"},
                 )
         return value
 
@@ -148,12 +149,25 @@ def _tapered_range(upper: float):
 
 
 def _no_empty_list(value: Any) -> Any:
-    """An empty YAML entry (``propellers:`` with nothing after it) means an empty list."""
+    """An empty YAML entry (``propellers:`` with nothing after it) means an empty list.
+
+    A list longer than MAX_ITEMS is refused before its items are validated one by one.
+    """
+    if isinstance(value, (list, tuple)) and len(value) > MAX_ITEMS:
+        raise PydanticCustomError("dpflutter_items", "must have at most {n} items, got {got}", {"n": MAX_ITEMS, "got": len(value)})
     return () if value is None else value
 
 
 #: A finite real number (int or float in the file; text, booleans, NaN and inf refused).
 Real = Annotated[float, BeforeValidator(_to_float)]
+def _fraction(value: float) -> float:
+    if not 0.0 <= value <= 1.0:
+        raise PydanticCustomError("dpflutter_range", "must be a fraction in [0, 1], got {v}", {"v": f"{value:g}"})
+    return value
+
+
+#: A fraction in [0, 1] (of the chord or of the semi-span).
+Fraction = Annotated[float, BeforeValidator(_to_float), AfterValidator(_fraction)]
 #: A whole number (5 or 5.0; 5.5, text and booleans refused).
 Whole = Annotated[int, BeforeValidator(_to_int)]
 Text = Annotated[str, Field(max_length=500)]
@@ -175,6 +189,7 @@ MAX_MASS_PER_LENGTH = 1.0e5  # kg/m
 MAX_MASS = 1.0e6  # kg
 MAX_INERTIA = 1.0e8  # kg m^2 (kg m per length)
 MAX_SPEED = 1000.0  # m/s
+MAX_ITEMS = 1000  # propellers, point masses
 
 
 class Strict(BaseModel):
@@ -227,10 +242,10 @@ class Flight(Strict):
 class PointMass(Strict):
     """A concentrated mass on the wing (battery, fuel, ...), paper Eq. 15."""
 
-    span_position: Real = Field(..., ge=0.0, le=1.0, description="fraction of the semi-span; from the root, in [0, 1].")
+    span_position: Fraction = Field(..., description="fraction of the semi-span; from the root, in [0, 1].")
     mass: Real = Field(..., gt=0.0, le=MAX_MASS, description="kg; the concentrated mass.")
-    chord_position: Real = Field(
-        0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge, in [0, 1]."
+    chord_position: Fraction = Field(
+        0.5, description="chord fraction; from the leading edge, in [0, 1]."
     )
     vertical_offset: Real = Field(
         0.0, ge=-MAX_PART, le=MAX_PART, description="m; height of the mass above the elastic axis."
@@ -282,9 +297,9 @@ class Wing(Strict):
         description="count; number of 3-node finite-volume beam elements (also limited by memory, docs/reliability.md).",
     )
     chord: tapered(MAX_PART) = Field(..., description="m; constant, or [root, tip] with linear taper.")
-    elastic_axis: Real = Field(0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
-    center_of_gravity: Real = Field(0.5, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
-    aerodynamic_center: Real = Field(0.25, ge=0.0, le=1.0, description="chord fraction; from the leading edge.")
+    elastic_axis: Fraction = Field(0.5, description="chord fraction; from the leading edge.")
+    center_of_gravity: Fraction = Field(0.5, description="chord fraction; from the leading edge.")
+    aerodynamic_center: Fraction = Field(0.25, description="chord fraction; from the leading edge.")
     thickness_to_chord: Real = Field(
         0.15, gt=0.0, le=0.5, description="-; used only for the default axial and shear stiffness."
     )
@@ -374,7 +389,7 @@ def _stiffness_matrix_problem(matrix) -> str | None:
 class Propeller(Strict):
     """A propeller on a pylon, Reed's 2-DOF whirl model (paper Eqs. 17-21)."""
 
-    span_position: Real = Field(..., ge=0.0, le=1.0, description="fraction of the semi-span; from the root, in [0, 1].")
+    span_position: Fraction = Field(..., description="fraction of the semi-span; from the root, in [0, 1].")
     blades: Whole = Field(..., ge=2, le=12, description="count; number of blades.")
     diameter: Real = Field(..., gt=0.0, le=20.0, description="m; rotor diameter.")
     blade_chord: Real = Field(..., gt=0.0, le=MAX_PART, description="m; blade chord (constant along the radius).")
