@@ -10,7 +10,7 @@ import click
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES
 
-model_argument = click.argument("model_file", type=click.Path(dir_okay=False, path_type=str))
+model_argument = click.argument("model_file", type=str)  # the loader reports missing files and folders itself
 case_option = click.option(
     "--case",
     type=click.Choice(CASES),
