@@ -25,9 +25,9 @@ def test_set_value_is_revalidated(small_model):
 @pytest.mark.parametrize(
     "path, value, message",
     [
-        ("propellers[0].span_position", 1.5, r"propellers\[0\].span_position = 1.5: .*fraction in \[0, 1\]"),
-        ("wing.elements", 2.5, r"wing.elements = 2.5: .*integer"),
-        ("wing.chord[0]", -1.0, r"wing.chord\[0\] = -1.0: .*chord must be finite and > 0"),
+        ("propellers[0].span_position", 1.5, r"propellers\[0\].span_position = 1.5: makes an invalid model: .*span_position"),
+        ("wing.elements", 2.5, r"wing.elements = 2.5: makes an invalid model: wing.elements"),
+        ("wing.chord[0]", -1.0, r"wing.chord\[0\] = -1.0: makes an invalid model: .*chord"),
         ("propellers[3].span_position", 0.5, r"propellers\[3\].span_position: no such field: propellers has 1"),
         ("wing.stiffness", 1.0, r"wing.stiffness: no such field"),
         ("wing.chord", 1.0, r"wing.chord: is \[1.25, 0.8\], not a number; address one entry"),

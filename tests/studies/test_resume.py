@@ -64,18 +64,17 @@ def test_killed_study_resumes_without_recomputing(small_file, subprocess_env, tm
         assert first.poll() is None, first.communicate()
     os.kill(first.pid, signal.SIGKILL)
     first.communicate()
-    before = {r["key"]: r for r in load_store(store).to_dict("records")}
+    before = load_store(store).set_index("key")
     assert 3 <= len(before) < len(VALUES), "the kill must land part-way"
 
     second = _study(small_file, store, tmp_path / "run2.log", subprocess_env)
     out, err = second.communicate(timeout=120)
     assert second.returncode == 0, err
-    after = load_store(store).to_dict("records")
-    assert sorted(r[POSITION] for r in after) == VALUES  # every point present once
-    for key, row in before.items():  # finished points kept as they were, not recomputed
-        assert next(r for r in after if r["key"] == key) == row
+    after = load_store(store).set_index("key")
+    assert sorted(after[POSITION]) == VALUES  # every point present once
+    assert after.loc[before.index, before.columns].equals(before)  # finished points kept as they were
     recomputed = _logged(tmp_path / "run2.log")
-    done_before = {r[POSITION] for r in before.values()}
+    done_before = set(before[POSITION])
     assert not done_before & set(recomputed)
     assert sorted(recomputed) == sorted(set(VALUES) - done_before)
     report = json.loads(out)

@@ -1,7 +1,7 @@
 """Durable result store of a design study: one SQLite row per finished point.
 
-A point is keyed by the SHA-256 of its full model (every field but the free-text ``name``) and
-its case, so the same configuration is never computed twice, whichever study asks for it. Each
+A point is keyed by the SHA-256 of its full model (every field but the free-text ``name``), its
+case and the dpflutter version, so the same configuration is never computed twice, whichever study asks for it. Each
 row is committed with ``synchronous=FULL`` (fsync) the moment its result arrives: a study that is
 interrupted, killed or crashes keeps every finished point, and a restart with the same store
 computes only what is missing. While a study writes, the store is locked (an OS file lock on
@@ -46,9 +46,17 @@ COMMIT;
 
 
 def point_key(model: Model, case: str) -> str:
-    """Hex SHA-256 of the model (without its free-text name) and the case."""
+    """Hex SHA-256 of the model (without its free-text name), the case and the dpflutter version.
+
+    The version is in the key so that a store filled by another release is not taken for
+    results of this one. (Within one development version, start a new store after changing the
+    physics.)
+    """
+    from dpflutter import __version__
+
     data = model.model_dump(mode="json", exclude={"name"})
-    text = json.dumps({"model": data, "case": case}, sort_keys=True, separators=(",", ":"), allow_nan=False)
+    text = json.dumps({"model": data, "case": case, "version": __version__}, sort_keys=True,
+                      separators=(",", ":"), allow_nan=False)
     return hashlib.sha256(text.encode()).hexdigest()
 
 
