@@ -2,9 +2,10 @@
 
 The roots are tracked on a coarse subset of the sweep grid (every ``stride``-th speed); the first
 coarse interval where a tracked oscillatory root starts to grow (flutter) is refined by Brent's
-method on that root's growth Re(root)/|root|, the root at each trial speed being continued from
-the interval's start (:func:`dpflutter.solve.tracking.step`, with its step halving when the
-assignment is ambiguous). Divergence: the coarse intervals where det A(U) changes sign or the
+method on that root's growth Re(root)/|root|; at each trial speed the root is the eigenvalue
+nearest its linear prediction from the two nearest speeds solved, found by inverse iteration
+(:mod:`dpflutter.solve.inverse`), or, when that is not clear-cut, continued with the whole
+spectrum from the nearest speed solved (:func:`dpflutter.solve.tracking.step`, with halving). Divergence: the coarse intervals where det A(U) changes sign or the
 number of real unstable roots changes are searched on the sweep's own speeds by the sign of
 det A (a batched LU, cheap), and the first sign change that is an onset is bisected.
 
@@ -28,6 +29,7 @@ from dpflutter.solve.critical import (
     positive_real_count,
     relative_growth,
 )
+from dpflutter.solve.inverse import nearest_eigenvalue
 from dpflutter.solve.parametric import ParametricMatrix
 from dpflutter.solve.tracking import eigenvalues, step, track, upper_half
 
@@ -89,8 +91,27 @@ def _first_flutter(matrix: ParametricMatrix, grid: np.ndarray, tracked: np.ndarr
             continued[u] = step(matrix, near, u, continued[near], slope, candidates, 0, [SEARCH_BUDGET])[0]
         return continued[u]
 
+    def mode_root(mode: int):
+        """Root of one mode at trial speeds: nearest to the linear prediction from the two
+        nearest speeds solved, by inverse iteration; the whole spectrum when that is unclear."""
+        known = {u0: tracked[k, mode], u1: tracked[k + 1, mode]}
+        vector: list[np.ndarray | None] = [None]
+
+        def root_at(u: float) -> complex:
+            if u not in known:
+                a, b = sorted(known, key=lambda v: abs(v - u))[:2]
+                guess = known[a] + (known[b] - known[a]) * (u - a) / (b - a)
+                found = nearest_eigenvalue(matrix.at(u), guess, vector[0])
+                if found is None:
+                    known[u] = roots_at(u)[mode]
+                else:
+                    known[u], vector[0] = found
+            return known[u]
+
+        return root_at
+
     crossings = [
-        flutter_crossing(lambda u, m=mode: roots_at(u)[m], (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
+        flutter_crossing(mode_root(mode), (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
         for mode in np.flatnonzero(rising[k])
     ]
     return min(crossings, key=lambda c: c.speed)

@@ -1,0 +1,39 @@
+"""One eigenvalue near a guess, by inverse iteration: a fraction of the cost of the whole spectrum.
+
+With a fixed shift s, x <- (A - s I)^-1 x converges to the eigenvector of the eigenvalue nearest
+s, at the rate |lambda_1 - s| / |lambda_2 - s| (nearest over next-nearest), and
+mu = x^H (A - s I)^-1 x (x of unit norm) tends to 1 / (lambda_1 - s). One LU factorisation of
+A - s I (O(N^3 / 3), against O(10 N^3) for all eigenvalues) and a few triangular solves. When it
+has not converged within ITERATIONS, the nearest eigenvalue is not clearly nearer than the next
+(rate above ~0.1) and the answer is None: the caller falls back to the whole spectrum. Nothing
+here knows about wings.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+#: Inverse iterations allowed; converging in this many needs a rate of about 0.1 or better.
+ITERATIONS = 12
+#: Converged when successive eigenvalue estimates agree to this relative precision.
+PRECISION = 1e-12
+
+
+def nearest_eigenvalue(a: np.ndarray, shift: complex, start: np.ndarray | None = None) -> tuple[complex, np.ndarray] | None:
+    """The eigenvalue of ``a`` (N, N) nearest ``shift`` and its unit eigenvector, or None.
+
+    start: a starting vector (N,), e.g. the eigenvector at a nearby parameter; default uniform.
+    """
+    n = a.shape[0]
+    lu = scipy.linalg.lu_factor(a - shift * np.eye(n), check_finite=False)
+    x = np.full(n, n**-0.5, dtype=complex) if start is None else start / np.linalg.norm(start)
+    estimate = np.inf
+    for _ in range(ITERATIONS):
+        y = scipy.linalg.lu_solve(lu, x, check_finite=False)
+        mu = np.vdot(x, y)
+        previous, estimate = estimate, shift + 1.0 / mu
+        x = y / np.linalg.norm(y)
+        if abs(estimate - previous) <= PRECISION * abs(estimate):
+            return complex(estimate), x
+    return None

@@ -1,0 +1,34 @@
+"""Inverse iteration: the eigenvalue nearest a shift, and None when the nearest is not clear-cut."""
+
+import numpy as np
+
+from dpflutter.solve.inverse import nearest_eigenvalue
+
+
+def matrix_with(eigenvalues: np.ndarray, seed: int = 0) -> np.ndarray:
+    """A real non-normal matrix with the given (real or conjugate-pair) eigenvalues."""
+    rng = np.random.default_rng(seed)
+    blocks = np.zeros((eigenvalues.size, eigenvalues.size))
+    i = 0
+    for value in eigenvalues:
+        if value.imag > 0:
+            blocks[i : i + 2, i : i + 2] = [[value.real, value.imag], [-value.imag, value.real]]
+            i += 2
+        elif value.imag == 0:
+            blocks[i, i] = value.real
+            i += 1
+    v = rng.standard_normal(blocks.shape) + 3 * np.eye(blocks.shape[0])
+    return v @ blocks @ np.linalg.inv(v)
+
+
+def test_finds_the_nearest_eigenvalue_and_its_vector():
+    a = matrix_with(np.array([-1 + 20j, -1 - 20j, -3 + 50j, -3 - 50j, -7.0]))
+    value, vector = nearest_eigenvalue(a, -0.5 + 21j)
+    assert abs(value - (-1 + 20j)) < 1e-9
+    assert np.linalg.norm(a @ vector - value * vector) < 1e-8 * np.linalg.norm(a)
+
+
+def test_unclear_nearest_gives_none():
+    """Shift halfway between two eigenvalues: the rate is 1, nothing converges."""
+    a = matrix_with(np.array([-1 + 20j, -1 - 20j, -1 + 22j, -1 - 22j]))
+    assert nearest_eigenvalue(a, -1 + 21j) is None
