@@ -25,9 +25,11 @@ def test_1d_sweep_matches_direct_analysis(small_model):
     data = small_model.model_dump(mode="json")
     for value, record in zip(values, result.records):
         direct = dpflutter.critical_speeds(with_values(data, {POSITION: value}))
-        assert record["critical_speed"] == pytest.approx(direct["critical_speed"], rel=0, abs=0)
+        # studies pin BLAS to one thread; a direct call may use more, which changes the
+        # summation order: equal to round-off, not to the bit
+        assert record["critical_speed"] == pytest.approx(direct["critical_speed"], rel=1e-12)
         assert record["critical_type"] == direct["critical_type"]
-        assert record["flutter_speed"] == direct["flutter_speed"]
+        assert record["flutter_speed"] == pytest.approx(direct["flutter_speed"], rel=1e-12)
     out = result.as_dict()
     assert out["param"] == POSITION and out["values"] == values
     assert out["critical_speed"] == [r["critical_speed"] for r in result.records]

@@ -60,8 +60,16 @@ def evaluate(model: Model, case: str) -> dict:
 
 
 def evaluate_batch(batch: Sequence[tuple[Model, str]]) -> list[dict]:
-    """:func:`evaluate` on each (model, case) of a batch: the unit of work sent to a Dask worker."""
-    return [evaluate(model, case) for model, case in batch]
+    """:func:`evaluate` on each (model, case) of a batch: the unit of work sent to a Dask worker.
+
+    BLAS runs on one thread, wherever the batch runs: the summation order, hence every bit of
+    the result, is then the same serially, on local workers and on any cluster (and one thread
+    is also the faster choice for these matrix sizes, docs/performance.md).
+    """
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        return [evaluate(model, case) for model, case in batch]
 
 
 @dataclass(frozen=True)
@@ -136,10 +144,10 @@ def _compute(items: list[tuple[Model, str]], keys: list[str], execution: Executi
     """Evaluate ``items`` and call ``finish(key, result)`` for each, as soon as it is known."""
     if execution.workers is None and execution.scheduler is None:
         for key, item in zip(keys, items):
-            finish(key, evaluate(*item))
+            finish(key, evaluate_batch([item])[0])
         return
     first = time.perf_counter()
-    finish(keys[0], evaluate(*items[0]))  # also measures the cost of a point
+    finish(keys[0], evaluate_batch([items[0]])[0])  # also measures the cost of a point
     if len(items) == 1:
         return
     seconds = time.perf_counter() - first
