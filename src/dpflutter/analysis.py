@@ -8,6 +8,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -15,8 +16,10 @@ import numpy as np
 
 from dpflutter.coupling.propeller import whirl_sense
 from dpflutter.coupling.system import air_density, build_system
+from dpflutter.errors import AnalysisError
+from dpflutter.model.resources import memory_problem
 from dpflutter.model.schema import Model
-from dpflutter.solve.critical import Crossing, divergence_crossings, first_onset, flutter_crossings
+from dpflutter.solve.critical import GROWTH_THRESHOLD, Crossing, divergence_crossings, first_onset, flutter_crossings
 from dpflutter.solve.parametric import ParametricMatrix
 from dpflutter.solve.search import first_onsets
 from dpflutter.solve.tracking import eigenvalues, track, upper_half
@@ -44,6 +47,7 @@ class FlutterResult:
     natural_frequencies_hz: np.ndarray
     crossings: list[Crossing] = field(default_factory=list)
     whirl: list[str | None] = field(default_factory=list)  # per crossing: propeller whirl sense, if any
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -100,6 +104,7 @@ class FlutterResult:
                 for c, w in zip(self.crossings, self.whirl or [None] * len(self.crossings))
             ],
             "speed_range": [float(self.speeds[0]), float(self.speeds[-1])],
+            "warnings": list(self.warnings),
         }
 
 
@@ -123,10 +128,17 @@ class Problem:
 
         return modal_reduction(self.system, self.vacuum_modes.shapes, reduced).state_matrix()
 
+    def __post_init__(self):
+        problem = memory_problem(self.model)
+        if problem:
+            raise AnalysisError(f"wing.elements: value {self.model.wing.elements}: {problem}")
+
     @cached_property
     def vacuum_modes(self) -> Modes:
-        vac = build_system(self.model, self.case, density=0.0)
-        return natural_modes(vac.matrix("stiffness", 0.0), vac.mass, vac.labels)
+        """Natural modes without air: the structure's stiffness at U = 0 with its own mass."""
+        system = self.system
+        mass = system.mass if system.vacuum_mass is None else system.vacuum_mass
+        return natural_modes(system.matrix("stiffness", 0.0), mass, system.labels)
 
     def start_roots(self, roots0: np.ndarray | None = None) -> tuple[np.ndarray, list[str]]:
         """Roots at U = 0 of the lowest tracked modes (ascending frequency), and their names.
@@ -144,6 +156,26 @@ class Problem:
         return modes, names
 
 
+#: Below this state dimension one BLAS thread is faster than several (docs/performance.md):
+#: the eigenvalue problems are too small to share.
+SINGLE_THREAD_SIZE = 400
+
+
+def small_problem_threads(function):
+    """Run ``function(problem, ...)`` with one BLAS thread when the problem is small."""
+
+    @functools.wraps(function)
+    def wrapper(problem: "Problem", *args, **kwargs):
+        if problem.matrix.size >= SINGLE_THREAD_SIZE:
+            return function(problem, *args, **kwargs)
+        from threadpoolctl import threadpool_limits
+
+        with threadpool_limits(limits=1, user_api="blas"):
+            return function(problem, *args, **kwargs)
+
+    return wrapper
+
+
 def analyze(model: Model, case: str = "coupled", speeds: np.ndarray | None = None) -> FlutterResult:
     """Sweep the airspeed, track the modes and find every flutter and divergence crossing.
 
@@ -159,6 +191,7 @@ def _sweep_speeds(model: Model) -> np.ndarray:
     return np.linspace(lo, hi, model.flight.speed_points)
 
 
+@small_problem_threads
 def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     """:func:`analyze` on a prepared :class:`Problem` (reuses its matrices)."""
     model = problem.model
@@ -170,7 +203,7 @@ def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     tol = model.analysis.speed_tolerance
     crossings = flutter_crossings(problem.matrix, grid, tracked, tol)
     crossings += divergence_crossings(problem.matrix, grid, all_roots, tol)
-    crossings.sort(key=lambda c: c.speed)
+    crossings, warnings = in_range(crossings, start, names, speeds[0])
     keep = slice(grid.size - speeds.size, None)
     whirl = [propeller_whirl(problem, c) for c in crossings]
 
@@ -184,7 +217,32 @@ def solve(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
         natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
         crossings=crossings,
         whirl=whirl,
+        warnings=warnings,
     )
+
+
+def in_range(crossings: list[Crossing], start: np.ndarray, names: list[str], lowest: float):
+    """Crossings at or above the lowest requested speed (sorted), and warnings about the others.
+
+    A tracked mode that already grows at U = 0 (air mass, no airflow) is not physical: the
+    finite-volume beam's stiffness is not symmetric, and two nearly coincident modes can become a
+    complex pair, one of them growing. Its crossings below the requested range are dropped and
+    the user is told, rather than shown a false instability.
+    """
+    warnings = []
+    growth = start.real / np.maximum(np.abs(start), 1e-300)
+    for k in np.flatnonzero(growth > GROWTH_THRESHOLD):
+        warnings.append(
+            f"mode {k + 1} ({names[k]}, {abs(start[k].imag) / (2 * np.pi):.3f} Hz) grows already at 0 m/s "
+            f"(g = {2 * growth[k]:.2e}): two nearly coincident modes of the non-symmetric finite-volume beam "
+            "became a complex pair; refine wing.elements or separate the modes"
+        )
+    below = [c for c in crossings if c.speed < lowest]
+    if below:
+        warnings.append(
+            f"{len(below)} crossing(s) below the lowest requested speed {lowest:g} m/s are not reported"
+        )
+    return sorted((c for c in crossings if c.speed >= lowest), key=lambda c: c.speed), warnings
 
 
 #: Share of a mode's displacement norm in a propeller's (theta, psi) above which its whirl is reported.
@@ -209,6 +267,7 @@ def propeller_whirl(problem: Problem, crossing: Crossing) -> str | None:
     return whirl_sense(q[pitch[best]], q[pitch[best] + 1], propeller.rotation)
 
 
+@small_problem_threads
 def search(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     """The first flutter and divergence onsets only, on a coarse grid (:mod:`dpflutter.solve.search`).
 
@@ -220,6 +279,7 @@ def search(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
     roots0 = eigenvalues(problem.matrix, np.array([0.0]))[0]
     start, names = problem.start_roots(roots0)
     grid, tracked, onsets = first_onsets(problem.matrix, speeds, roots0, start, model.analysis.speed_tolerance)
+    onsets, warnings = in_range(onsets, start, names, speeds[0])
     return FlutterResult(
         name=model.name,
         case=problem.case,
@@ -228,7 +288,8 @@ def search(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
         roots=tracked[1:],
         mode_names=names,
         natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
-        crossings=sorted(onsets, key=lambda c: c.speed),
+        crossings=onsets,
+        warnings=warnings,
     )
 
 

@@ -19,6 +19,8 @@ def command(model_file: str, case: str, as_json: bool, plot_dir: str | None, csv
     """Flutter and divergence speeds over the model's airspeed range."""
     model = load(model_file)
     result = analyze(model, case)
+    for warning in result.warnings:
+        click.echo(f"warning: {warning}", err=True)
     if plot_dir:
         from dpflutter.plot.vg import write_vg
 

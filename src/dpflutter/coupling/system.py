@@ -56,8 +56,11 @@ def wing_strips(structure: WingStructure) -> StripLayout:
     return StripLayout(nodes, geometry)
 
 
-def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, density: float) -> None:
-    """Add the Wagner strip terms; strip (h, alpha) = (-uz, ry) of its node (h positive down)."""
+def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, density: float) -> np.ndarray:
+    """Add the Wagner strip terms; strip (h, alpha) = (-uz, ry) of its node (h positive down).
+
+    Returns the apparent (added) air mass matrix it put into ``system.mass``.
+    """
     layout = wing_strips(structure)
     aero = strip_aerodynamics(layout.geometry, density)
     n, s = system.n, layout.nodes.size
@@ -74,7 +77,8 @@ def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, d
         out[dof[:, :, None], dof[:, None, :]] = sign[:, None] * blocks * sign[None, :]
         return out
 
-    system.mass += to_q(aero.mass)
+    air_mass = to_q(aero.mass)
+    system.mass += air_mass
     lag = np.zeros((n, 2 * s))
     from_q = np.zeros((2 * s, n))
     from_rate = np.zeros((2 * s, n))
@@ -87,6 +91,7 @@ def add_wing_aerodynamics(system: SecondOrderSystem, structure: WingStructure, d
     system.add(Power(1), damping=to_q(aero.c1), lag_from_q=from_q, lag_decay=decay)
     system.add(Power(2), stiffness=to_q(aero.k2), lag_coupling=lag)
     system.add(Power(0), lag_from_rate=from_rate)
+    return air_mass
 
 
 @lru_cache(maxsize=8)
@@ -119,11 +124,13 @@ def build_system(model: Model, case: str = "coupled", density: float | None = No
         k = np.zeros((n, n))
         k[:n_wing, :n_wing] = structure.stiffness
         system.add(Power(0), stiffness=k)
-        add_wing_aerodynamics(system, structure, rho)
+        air_mass = add_wing_aerodynamics(system, structure, rho)
     for i, p in enumerate(propellers):
         y = p.span_position * model.wing.semi_span
         arm = np.array([p.pivot_offset_aft, 0.0, p.pivot_offset_up])
         attach = structure.attachment(y, arm) if flexible else np.zeros((6, 0))
         pitch = n_wing + 2 * i
         add_propeller(system, p, kinematics(p, attach, n, pitch), pitch, rho)
+    if flexible:
+        system.vacuum_mass = system.mass - air_mass
     return system

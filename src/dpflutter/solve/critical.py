@@ -84,20 +84,26 @@ def flutter_crossings(
                 return nearest_root(matrix, u, r0 + (r1 - r0) * (u - u0) / (u1 - u0))
 
             bracket = (u0, u1, growth[k, mode], growth[k + 1, mode])
-            out.append(flutter_crossing(root_at, bracket, mode, bool(signs[k + 1]), tolerance))
+            crossing = flutter_crossing(root_at, bracket, mode, bool(signs[k + 1]), tolerance)
+            if crossing is not None:
+                out.append(crossing)
     return out
 
 
 def flutter_crossing(
     root_at: Callable[[float], complex], bracket: tuple, mode: int, onset: bool, tolerance: float
-) -> Crossing:
+) -> Crossing | None:
     """Refine one flutter crossing: root of the growth of ``root_at(u)`` (the tracked root at u).
 
     bracket: (u0, u1, growth at u0, growth at u1), speeds in m/s, growths of opposite sign.
+    None when the root is real where its growth changes sign: a tracked mode that turned real
+    between grid points crosses zero as a real root, which is a divergence (found from det A).
     """
     u0, u1, g0, g1 = bracket
     speed = _refine(lambda u: float(relative_growth(root_at(u))), u0, u1, g0, g1, tolerance)
     root = root_at(speed)
+    if is_real(np.array([root]))[0]:
+        return None
     return Crossing("flutter", speed, abs(root.imag) / (2 * np.pi), mode, onset)
 
 

@@ -75,6 +75,9 @@ class SecondOrderSystem:
     n_lag: int
     labels: list[str]
     terms: list[SecondOrderTerm] = field(default_factory=list)
+    #: the part of ``mass`` that belongs to the parameter-free structure alone (no fluid added
+    #: mass), for its natural modes; None when it is all of ``mass``.
+    vacuum_mass: np.ndarray | None = None
 
     @property
     def n(self) -> int:

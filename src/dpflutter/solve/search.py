@@ -70,51 +70,58 @@ def first_onsets(
 
 
 def _first_flutter(matrix: ParametricMatrix, grid: np.ndarray, tracked: np.ndarray, tolerance: float) -> Crossing | None:
-    """The lowest flutter onset: refine every mode that starts to grow in the first such interval."""
+    """The lowest flutter onset: refine every mode that starts to grow in the first such interval
+    (the next interval if none of them is a complex root there)."""
     growth = relative_growth(tracked)
     positive = growth > 0
     real = is_real(tracked)
     rising = ~positive[:-1] & positive[1:] & ~real[:-1] & ~real[1:]
     intervals = np.flatnonzero(rising.any(axis=1))
-    if intervals.size == 0:
-        return None
-    k = intervals[0]
-    u0, u1 = grid[k], grid[k + 1]
-    slope = (tracked[k + 1] - tracked[k]) / (u1 - u0)
-    continued = {u0: tracked[k], u1: tracked[k + 1]}  # brentq starts with both ends
 
-    def roots_at(u: float) -> np.ndarray:
-        """Tracked roots at u, continued from the nearest speed already solved (Brent's trials close in)."""
-        if u not in continued:
-            near = min(continued, key=lambda v: abs(v - u))
-            candidates = upper_half(eigenvalues(matrix, np.array([u]))[0])
-            continued[u] = step(matrix, near, u, continued[near], slope, candidates, 0, [SEARCH_BUDGET])[0]
-        return continued[u]
+    def first_in(k: int) -> Crossing | None:
+        u0, u1 = grid[k], grid[k + 1]
+        slope = (tracked[k + 1] - tracked[k]) / (u1 - u0)
+        continued = {u0: tracked[k], u1: tracked[k + 1]}  # brentq starts with both ends
 
-    def mode_root(mode: int):
-        """Root of one mode at trial speeds: nearest to the linear prediction from the two
-        nearest speeds solved, by inverse iteration; the whole spectrum when that is unclear."""
-        known = {u0: tracked[k, mode], u1: tracked[k + 1, mode]}
-        vector: list[np.ndarray | None] = [None]
+        def roots_at(u: float) -> np.ndarray:
+            """Tracked roots at u, continued from the nearest speed already solved (Brent's trials close in)."""
+            if u not in continued:
+                near = min(continued, key=lambda v: abs(v - u))
+                candidates = upper_half(eigenvalues(matrix, np.array([u]))[0])
+                continued[u] = step(matrix, near, u, continued[near], slope, candidates, 0, [SEARCH_BUDGET])[0]
+            return continued[u]
 
-        def root_at(u: float) -> complex:
-            if u not in known:
-                a, b = sorted(known, key=lambda v: abs(v - u))[:2]
-                guess = known[a] + (known[b] - known[a]) * (u - a) / (b - a)
-                found = nearest_eigenvalue(matrix.at(u), guess, vector[0])
-                if found is None:
-                    known[u] = roots_at(u)[mode]
-                else:
-                    known[u], vector[0] = found
-            return known[u]
+        def mode_root(mode: int):
+            """Root of one mode at trial speeds: nearest to the linear prediction from the two
+            nearest speeds solved, by inverse iteration; the whole spectrum when that is unclear."""
+            known = {u0: tracked[k, mode], u1: tracked[k + 1, mode]}
+            vector: list[np.ndarray | None] = [None]
 
-        return root_at
+            def root_at(u: float) -> complex:
+                if u not in known:
+                    a, b = sorted(known, key=lambda v: abs(v - u))[:2]
+                    guess = known[a] + (known[b] - known[a]) * (u - a) / (b - a)
+                    found = nearest_eigenvalue(matrix.at(u), guess, vector[0])
+                    if found is None:
+                        known[u] = roots_at(u)[mode]
+                    else:
+                        known[u], vector[0] = found
+                return known[u]
 
-    crossings = [
-        flutter_crossing(mode_root(mode), (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
-        for mode in np.flatnonzero(rising[k])
-    ]
-    return min(crossings, key=lambda c: c.speed)
+            return root_at
+
+        crossings = [
+            flutter_crossing(mode_root(mode), (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
+            for mode in np.flatnonzero(rising[k])
+        ]
+        crossings = [c for c in crossings if c is not None]  # None: the root turned real (divergence)
+        return min(crossings, key=lambda c: c.speed) if crossings else None
+
+    for k in intervals:
+        found = first_in(k)
+        if found is not None:
+            return found
+    return None
 
 
 def _first_divergence(
