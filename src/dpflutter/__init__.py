@@ -2,15 +2,40 @@
 
 Wing flutter, propeller whirl flutter and divergence of a cantilever wing with any number of
 propellers (finite-volume beam, Wagner strip aerodynamics, Reed's whirl model). SI units.
+
+The public names below are imported on first use, so that the command line starts quickly.
 """
 
-from dpflutter.analysis import FlutterResult, Problem, analyze, critical_speeds
-from dpflutter.errors import DpflutterError, ModelError
-from dpflutter.model import Model, load_model
-from dpflutter.studies import LayoutResult, SweepResult, layouts, load_store, sweep
+from importlib import import_module
 
-__all__ = [
-    "DpflutterError", "FlutterResult", "LayoutResult", "Model", "ModelError", "Problem", "SweepResult",
-    "analyze", "critical_speeds", "layouts", "load_model", "load_store", "sweep",
-]
+#: public name -> module that defines it
+_EXPORTS = {
+    "FlutterResult": "dpflutter.analysis",
+    "Problem": "dpflutter.analysis",
+    "analyze": "dpflutter.analysis",
+    "critical_speeds": "dpflutter.analysis",
+    "DpflutterError": "dpflutter.errors",
+    "ModelError": "dpflutter.errors",
+    "Model": "dpflutter.model",
+    "load_model": "dpflutter.model",
+    "LayoutResult": "dpflutter.studies",
+    "SweepResult": "dpflutter.studies",
+    "layouts": "dpflutter.studies",
+    "load_store": "dpflutter.studies",
+    "sweep": "dpflutter.studies",
+}
+
+__all__ = sorted(_EXPORTS)
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        value = getattr(import_module(_EXPORTS[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'dpflutter' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

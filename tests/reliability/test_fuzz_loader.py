@@ -86,7 +86,10 @@ def mutated_models(draw):
             value = parent[path[-1]]
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 factor = draw(st.sampled_from([-1, 0, 1e-12, 1e12, 1e300, 10**30]))
-                parent[path[-1]] = value * factor
+                try:
+                    parent[path[-1]] = value * factor
+                except OverflowError:  # a huge int times a huge float: keep the huge int
+                    pass
     return data
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 import numpy as np
 
-from dpflutter.cli.options import echo_json, json_option, load, model_argument, plot_option
+from dpflutter.cli.options import wrote, echo_json, json_option, load, model_argument, plot_option
 from dpflutter.studies.convergence import convergence
 
 
@@ -22,7 +22,7 @@ def command(model_file: str, max_elements: int, n_modes: int, as_json: bool, plo
     if plot_dir:
         from dpflutter.plot.convergence import write_convergence
 
-        click.echo(f"wrote {write_convergence(study, plot_dir, model.name)}", err=True)
+        wrote(write_convergence(study, plot_dir, model.name))
     if as_json:
         echo_json(study.as_dict())
         return

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import click
 
-from dpflutter.analysis import analyze
-from dpflutter.cli.options import echo_json, case_option, json_option, load, model_argument, plot_option
+from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option
 
 
 @click.command("flutter")
@@ -17,6 +16,8 @@ from dpflutter.cli.options import echo_json, case_option, json_option, load, mod
               help="Write the tracked curves (speed, frequency, damping per mode) to FILE.")
 def command(model_file: str, case: str, as_json: bool, plot_dir: str | None, csv_file: str | None) -> None:
     """Flutter and divergence speeds over the model's airspeed range."""
+    from dpflutter.analysis import analyze
+
     model = load(model_file)
     result = analyze(model, case)
     for warning in result.warnings:
@@ -24,11 +25,11 @@ def command(model_file: str, case: str, as_json: bool, plot_dir: str | None, csv
     if plot_dir:
         from dpflutter.plot.vg import write_vg
 
-        click.echo(f"wrote {write_vg(result, plot_dir)}", err=True)
+        wrote(write_vg(result, plot_dir))
     if csv_file:
         from dpflutter.io.tables import flutter_csv
 
-        click.echo(f"wrote {flutter_csv(result, csv_file)}", err=True)
+        wrote(flutter_csv(result, csv_file))
     if as_json:
         echo_json(result.summary())
         return

@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
+    wrote,
     case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, plot_option,
 )
 from dpflutter.io.tables import study_text
@@ -36,7 +37,7 @@ def command(model_file, engines_text, placement, clearance, tip_mach, case, as_j
         from dpflutter.plot.studies import write_layouts
 
         for path in write_layouts(result, model, plot_dir):
-            click.echo(f"wrote {path}", err=True)
+            wrote(path)
     if as_json:
         echo_json(result.as_dict())
         return

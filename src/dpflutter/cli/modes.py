@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from dpflutter.cli.options import echo_json, case_option, json_option, load, model_argument, plot_option
+from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option
 from dpflutter.coupling.system import build_system
 from dpflutter.structure.modes import natural_modes
 
@@ -26,7 +26,7 @@ def command(model_file: str, case: str, count: int, as_json: bool, plot_dir: str
 
         node_y = WingStructure(model.wing).mesh.node_y
         for path in write_mode_shapes(modes, system.labels, node_y, plot_dir, count):
-            click.echo(f"wrote {path}", err=True)
+            wrote(path)
     if as_json:
         echo_json(
             {

@@ -65,3 +65,8 @@ def echo_study_footer(outcome, store: str | None) -> None:
     """One line on stderr: points computed now, reused from the store, wall time (s)."""
     where = f" (store {store})" if store else ""
     click.echo(f"{outcome.computed} points computed, {outcome.reused} from the store{where}, {outcome.seconds:.1f} s", err=True)
+
+
+def wrote(path) -> None:
+    """Tell the user (on stderr, so stdout stays clean for --json) that a file was written."""
+    click.echo(f"wrote {path}", err=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
+    wrote,
     case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, plot_option,
 )
 from dpflutter.errors import StudyError
@@ -36,11 +37,11 @@ def command(model_file, params, values, case, as_json, csv_file, plot_dir, worke
     echo_study_footer(result, store)
     frame = result.to_dataframe()
     if csv_file:
-        click.echo(f"wrote {study_csv(frame, csv_file)}", err=True)
+        wrote(study_csv(frame, csv_file))
     if plot_dir:
         from dpflutter.plot.studies import write_sweep
 
-        click.echo(f"wrote {write_sweep(result, plot_dir, model.name)}", err=True)
+        wrote(write_sweep(result, plot_dir, model.name))
     if as_json:
         echo_json(result.as_dict())
         return

@@ -23,7 +23,6 @@ from typing import Callable, Iterator, Sequence
 
 import numpy as np
 
-from dpflutter import analysis
 from dpflutter.errors import DpflutterError, StudyError
 from dpflutter.model.schema import CASES, Model
 from dpflutter.studies.progress import progress_bar
@@ -51,8 +50,10 @@ def evaluate(model: Model, case: str) -> dict:
     A model the analysis refuses (DpflutterError) or a failed eigen solve becomes a result with
     ``error`` set and no speeds: it is stored like any finished point, since it would fail again.
     """
+    from dpflutter.analysis import critical_speeds  # here, not at import: quick CLI start
+
     try:
-        found = analysis.critical_speeds(model, case)
+        found = critical_speeds(model, case)
     except (DpflutterError, np.linalg.LinAlgError) as exc:
         return {name: None for name in RESULT_FIELDS} | {"error": f"{type(exc).__name__}: {exc}"}
     plain = {k: (float(v) if isinstance(v, (int, float, np.floating)) else v) for k, v in found.items()}
