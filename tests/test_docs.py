@@ -17,3 +17,13 @@ def test_readme_starts_with_the_install_run_and_test_commands():
     assert blocks[0] == "pip install . && dpflutter flutter examples/p2006t.yaml"
     assert blocks[1] == 'pip install ".[test]" && python -m pytest'
     assert Path(".ci/run").read_text().strip().endswith(blocks[1])
+
+
+def test_public_api_names_are_the_functions_not_modules():
+    import inspect
+
+    import dpflutter
+    import dpflutter.studies.sweep  # noqa: F401  (a submodule import must not shadow the function)
+
+    for name in dpflutter.__all__:
+        assert not inspect.ismodule(getattr(dpflutter, name)), name

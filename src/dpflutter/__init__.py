@@ -8,7 +8,8 @@ The public names below are imported on first use, so that the command line start
 
 from importlib import import_module
 
-#: public name -> module that defines it
+#: public name -> module that defines it (not a package that re-exports it: a package's attribute
+#: of a submodule's name becomes the submodule once that is imported)
 _EXPORTS = {
     "FlutterResult": "dpflutter.analysis",
     "Problem": "dpflutter.analysis",
@@ -18,11 +19,11 @@ _EXPORTS = {
     "ModelError": "dpflutter.errors",
     "Model": "dpflutter.model",
     "load_model": "dpflutter.model",
-    "LayoutResult": "dpflutter.studies",
-    "SweepResult": "dpflutter.studies",
-    "layouts": "dpflutter.studies",
-    "load_store": "dpflutter.studies",
-    "sweep": "dpflutter.studies",
+    "LayoutResult": "dpflutter.studies.layouts",
+    "SweepResult": "dpflutter.studies.sweep",
+    "layouts": "dpflutter.studies.layouts",
+    "load_store": "dpflutter.studies.store",
+    "sweep": "dpflutter.studies.sweep",
 }
 
 __all__ = sorted(_EXPORTS)
