@@ -161,6 +161,14 @@ class Problem:
 SINGLE_THREAD_SIZE = 400
 
 
+@functools.lru_cache(maxsize=1)
+def blas_controller():
+    """The process's threadpool controller, found once (finding the libraries costs ~1 ms)."""
+    from threadpoolctl import ThreadpoolController
+
+    return ThreadpoolController()
+
+
 def small_problem_threads(function):
     """Run ``function(problem, ...)`` with one BLAS thread when the problem is small."""
 
@@ -168,9 +176,7 @@ def small_problem_threads(function):
     def wrapper(problem: "Problem", *args, **kwargs):
         if problem.matrix.size >= SINGLE_THREAD_SIZE:
             return function(problem, *args, **kwargs)
-        from threadpoolctl import threadpool_limits
-
-        with threadpool_limits(limits=1, user_api="blas"):
+        with blas_controller().limit(limits=1, user_api="blas"):
             return function(problem, *args, **kwargs)
 
     return wrapper

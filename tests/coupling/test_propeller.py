@@ -204,3 +204,15 @@ def test_two_propellers_at_the_same_station_work():
     base = load_model(EXAMPLE).model_dump()["propellers"][0]
     result = analyze(example(propellers=[base, dict(base, rotation="ccw")]), "coupled")
     assert result.critical_speed is not None and np.all(np.isfinite(result.roots))
+
+
+@pytest.mark.parametrize("kind", ["force", "force_angle", "damping", "cross_angle", "spin"])
+def test_windmilling_coefficients_are_the_monomials_the_assembly_uses(kind):
+    # At constant J, Omega ~ V and mu is fixed, so each coefficient is c U^p; the assembly folds
+    # them into the Power(p) terms (coupling.propeller.WINDMILLING_POWER). Check p and c.
+    from dpflutter.coupling.propeller import WINDMILLING_POWER
+
+    coefficient = HubLoadCoefficient(kind, 0.762, 0.0924, RotorSpeed(1.524, advance_ratio=1.96))
+    u = np.array([1.0, 37.0, 180.0, 420.0])
+    values = coefficient(u)
+    np.testing.assert_allclose(values, values[0] * u ** WINDMILLING_POWER[kind], rtol=1e-12)

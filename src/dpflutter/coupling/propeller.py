@@ -23,6 +23,11 @@ from dpflutter.solve.parametric import Power, SecondOrderSystem
 from dpflutter.structure.beam import skew
 from dpflutter.structure.mass import rigid_body_mass
 
+#: Power of U of each hub-load coefficient when windmilling (Omega = 2 pi V / (J D), mu fixed):
+#: Omega R^3 A1, Omega R^5 A3 and Omega grow as V; the angle terms carry one more V
+#: (:class:`dpflutter.aero.propeller.HubLoadCoefficient`).
+WINDMILLING_POWER = {"force": 1, "force_angle": 2, "damping": 1, "cross_angle": 2, "spin": 1}
+
 #: Spin axis of a clockwise rotor seen from behind, in global axes (x aft): pointing forward.
 SPIN_AXIS_CW = np.array([-1.0, 0.0, 0.0])
 
@@ -113,12 +118,21 @@ def add_propeller(
     rotor = RotorSpeed(p.diameter, p.rpm, p.advance_ratio)
     radius = p.diameter / 2.0
 
-    def coefficient(kind: str) -> HubLoadCoefficient:
-        return HubLoadCoefficient(kind, radius, p.blade_chord, rotor)
+    def add(kind: str, **blocks: np.ndarray) -> None:
+        """Add blocks times the hub-load coefficient ``kind``. Windmilling (Omega proportional to
+        V, mu constant) makes every coefficient a monomial c U^p: it then joins the Power(p) term,
+        so the state matrix keeps only the powers 0, 1, 2 of the wing (same values, fewer terms)."""
+        function = HubLoadCoefficient(kind, radius, p.blade_chord, rotor)
+        if p.advance_ratio is None:
+            system.add(function, **blocks)
+            return
+        power = WINDMILLING_POWER[kind]
+        scale = float(function(np.array([1.0]))[0])
+        system.add(Power(power), **{name: scale * block for name, block in blocks.items()})
 
     # gyroscopic moment on the body -H x omega moved to the left side: -skew(H) omega
     h_unit = rotor_polar_inertia(p) * spin_sign(p) * SPIN_AXIS_CW
-    system.add(coefficient("spin"), damping=-kin.rotation.T @ skew(h_unit) @ kin.rotation)
+    add("spin", damping=-kin.rotation.T @ skew(h_unit) @ kin.rotation)
 
     # hub loads: in-plane wind w = V (-psi, theta) - v_hub (y, z); disc rate (theta', psi')
     kappa = 0.5 * p.blades * 0.5 * p.blade_lift_curve_slope * density
@@ -129,10 +143,10 @@ def add_propeller(
     force_to_q = kin.hub[1:3].T  # generalised force of a hub force (y, z)
     moment_to_q = kin.rotation[1:3].T  # generalised force of a body moment (y, z)
     # left side = -(generalised aerodynamic force)
-    system.add(coefficient("force_angle"), stiffness=-kappa * force_to_q @ angles)
-    system.add(coefficient("force"), damping=-kappa * force_to_q @ hub_rate)
-    system.add(coefficient("damping"), damping=kappa * moment_to_q @ disc_rate)
-    system.add(coefficient("cross_angle"), stiffness=-kappa * s * moment_to_q @ angles)
+    add("force_angle", stiffness=-kappa * force_to_q @ angles)
+    add("force", damping=-kappa * force_to_q @ hub_rate)
+    add("damping", damping=kappa * moment_to_q @ disc_rate)
+    add("cross_angle", stiffness=-kappa * s * moment_to_q @ angles)
 
 
 def whirl_sense(theta: complex, psi: complex, rotation: str) -> str:

@@ -74,13 +74,20 @@ def available_memory() -> float | None:
     return max(min(limits), 0.0)
 
 
+#: Bytes any machine that runs dpflutter has to spare: smaller sweeps are not checked.
+ALWAYS_AVAILABLE = 64 * 2**20
+
+
 def memory_problem(model, available: float | None = None) -> str | None:
     """The rule text if ``model``'s sweep would need more than its share of memory, else None."""
-    available = available_memory() if available is None else available
-    if available is None:
-        return None
     elements, props, points = model.wing.elements, len(model.propellers), model.flight.speed_points
     need = memory_estimate(elements, props, points)
+    if available is None:
+        if need <= ALWAYS_AVAILABLE:
+            return None  # no need to ask the system (it costs ~1 ms a model in a study)
+        available = available_memory()
+    if available is None:
+        return None
     if need <= MEMORY_FRACTION * available:
         return None
     n = state_size(elements, props)

@@ -67,9 +67,9 @@ def evaluate_batch(batch: Sequence[tuple[Model, str]]) -> list[dict]:
     the result, is then the same serially, on local workers and on any cluster (and one thread
     is also the faster choice for these matrix sizes, docs/performance.md).
     """
-    from threadpoolctl import threadpool_limits
+    from dpflutter.analysis import blas_controller
 
-    with threadpool_limits(limits=1, user_api="blas"):
+    with blas_controller().limit(limits=1, user_api="blas"):
         return [evaluate(model, case) for model, case in batch]
 
 
