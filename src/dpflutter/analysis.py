@@ -120,10 +120,16 @@ class Problem:
         return build_system(self.model, self.case)
 
     @cached_property
+    def full_matrix(self) -> ParametricMatrix:
+        """State matrix of the full (unreduced) system."""
+        return self.system.state_matrix()
+
+    @cached_property
     def matrix(self) -> ParametricMatrix:
+        """State matrix the solvers use: the full one, or its modal reduction if asked for."""
         reduced = self.model.analysis.reduced_modes
         if reduced is None:
-            return self.system.state_matrix()
+            return self.full_matrix
         from dpflutter.solve.reduction import modal_reduction
 
         return modal_reduction(self.system, self.vacuum_modes.shapes, reduced).state_matrix()
@@ -261,7 +267,7 @@ def propeller_whirl(problem: Problem, crossing: Crossing) -> str | None:
     pitch = [i for i, label in enumerate(labels) if label.endswith(".pitch")]
     if crossing.kind != "flutter" or not pitch:
         return None
-    matrix = problem.system.state_matrix().at(crossing.speed)
+    matrix = problem.full_matrix.at(crossing.speed)
     values, vectors = np.linalg.eig(matrix)
     k = np.argmin(np.abs(values - 1j * 2 * np.pi * crossing.frequency_hz))
     q = vectors[: problem.system.n, k]

@@ -103,10 +103,10 @@ def _finite_numbers(value) -> bool:
     return True
 
 
-def check_data(test: str, data, source: str = SOURCE, lines=None) -> Model | None:
-    """Validate; count the outcome; fail on anything but acceptance or a documented refusal."""
+def refused_or(test: str, source: str, call):
+    """``call()``, or None after counting a documented refusal; anything else is a crash."""
     try:
-        model = model_from_data(data, source, lines)
+        return call()
     except ModelError as exc:
         count(test, "refused")
         assert_documented_refusal(exc, source)
@@ -114,6 +114,13 @@ def check_data(test: str, data, source: str = SOURCE, lines=None) -> Model | Non
     except Exception:
         count(test, "crashed")
         raise
+
+
+def check_data(test: str, data, source: str = SOURCE, lines=None) -> Model | None:
+    """Validate; count the outcome; fail on anything but acceptance or a documented refusal."""
+    model = refused_or(test, source, lambda: model_from_data(data, source, lines))
+    if model is None:
+        return None
     count(test, "accepted")
     assert isinstance(model, Model)
     assert _finite_numbers(model.model_dump()), "an accepted model holds only finite numbers"
@@ -121,15 +128,10 @@ def check_data(test: str, data, source: str = SOURCE, lines=None) -> Model | Non
 
 
 def check_text(test: str, text: str) -> Model | None:
-    try:
-        data, lines = parse_text(text, SOURCE)
-    except ModelError as exc:
-        count(test, "refused")
-        assert_documented_refusal(exc, SOURCE)
+    parsed = refused_or(test, SOURCE, lambda: parse_text(text, SOURCE))
+    if parsed is None:
         return None
-    except Exception:
-        count(test, "crashed")
-        raise
+    data, lines = parsed
     return check_data(test, data, SOURCE, lines)
 
 
