@@ -94,9 +94,6 @@ def flutter_crossings(
         for k in np.flatnonzero(signs[1:] != signs[:-1]):
             u0, u1 = speeds[k], speeds[k + 1]
             r0, r1 = tracked[k, mode], tracked[k + 1, mode]
-            if real[k, mode] or real[k + 1, mode]:
-                continue  # a real root crossing is a divergence, found below
-
             start = None if vectors is None else vectors[k, :, mode]
             root_at = interpolated_root(matrix, (u0, u1), (r0, r1), start)
             bracket = (u0, u1, growth[k, mode], growth[k + 1, mode])

@@ -29,7 +29,9 @@ from dpflutter.solve.critical import (
     Crossing,
     determinant_sign,
     divergence_crossing,
+    divergence_crossings,
     flutter_crossing,
+    flutter_crossings,
     interpolated_root,
     is_real,
     matrix_determinant_sign,
@@ -78,12 +80,115 @@ def first_onsets(
     speeds = np.asarray(speeds, dtype=float)
     grid = coarse_grid(speeds, stride)
     known = spectra(matrix, grid[1:], slopes=True)
-    tracked = track(matrix, grid, start, start_vectors, SEARCH_BUDGET, known)
-    found = [
-        _first_flutter(matrix, grid, speeds, tracked, _tracked_slopes(matrix, grid, tracked, known, start_left), tolerance),
-        _first_divergence(matrix, grid, speeds, tolerance, np.stack([roots0] + [s.every for s in known])),
-    ]
-    return grid, tracked, [c for c in found if c is not None]
+    tracked, fine = _coarse_track(matrix, grid, speeds, start, start_vectors, known)
+    every = np.stack([roots0] + [s.every for s in known])
+    slopes = _tracked_slopes(matrix, grid, tracked, known, start_left)
+    flutter = _first_flutter(matrix, grid, speeds, tracked, slopes, tolerance, fine)
+    divergence = _first_divergence(matrix, grid, speeds, tolerance, every)
+    flutter, divergence = _unexplained(matrix, grid, speeds, tracked, every, tolerance, flutter, divergence)
+    return grid, tracked, [c for c in (flutter, divergence) if c is not None]
+
+
+def _coarse_track(
+    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, start: np.ndarray,
+    start_vectors: np.ndarray | None, known: list[Spectrum],
+) -> tuple[Tracked, dict[int, tuple[np.ndarray, Tracked]]]:
+    """The roots ``start`` tracked over the coarse ``grid`` (spectra ``known`` at grid[1:]), and the
+    coarse intervals tracked again over the sweep's own ``speeds`` inside them: {k: (speeds, Tracked)}.
+
+    An interval is tracked again where a tracked root is real at one end and complex at the other:
+    a pair met or left the real axis inside it, and a coarse step cannot tell which root of the
+    pair (or which other real root) continues the tracked one. On a HALE variant the coarse
+    tracking took a lag root for a pair on its way back from the axis, and lost the pair's
+    flutter. The sweep's speeds are the full sweep's, so the roots continue as it continues them.
+    """
+    if start_vectors is None:
+        first = spectra(matrix, grid[:1])[0]
+        start_vectors = first.vectors[:, np.argmin(np.abs(start[:, None] - first.values[None, :]), axis=1)]
+    roots = np.empty((grid.size, start.size), dtype=complex)
+    vectors = np.empty((grid.size, matrix.size, start.size), dtype=complex)
+    roots[0], vectors[0] = start, start_vectors
+    rounding = matrix.rounding(grid)
+    slope = np.zeros(start.size, dtype=complex)
+    fine, extra = {}, 0
+    for k in range(1, grid.size):
+        left = [SEARCH_BUDGET]
+        roots[k], vectors[k], slope = step(matrix, grid[k - 1], grid[k], roots[k - 1], vectors[k - 1], slope, known[k - 1], 0, left)
+        extra += SEARCH_BUDGET - left[0]
+        turned = is_real(roots[k - 1], rounding[k - 1]) != is_real(roots[k], rounding[k])
+        inner = speeds[(speeds > grid[k - 1]) & (speeds < grid[k])]
+        if np.any(turned) and inner.size:
+            sub, again = fine[k - 1] = fine_track(matrix, grid, speeds, k - 1, roots[k - 1], vectors[k - 1], known[k - 1])
+            extra += inner.size + again.extra_solves
+            roots[k], vectors[k] = again.roots[-1], again.vectors[-1]
+            slope = (again.roots[-1] - again.roots[-2]) / (sub[-1] - sub[-2])
+    return Tracked(roots, vectors, extra), fine
+
+
+def fine_track(
+    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, k: int, roots: np.ndarray, vectors: np.ndarray,
+    end: Spectrum | None = None,
+) -> tuple[np.ndarray, Tracked]:
+    """The coarse interval grid[k]..grid[k + 1] over the sweep's own ``speeds`` inside it, and the
+    roots (m,) with unit eigenvectors (N, m) given at grid[k] tracked over them; end: the
+    spectrum at grid[k + 1] if known."""
+    inner = speeds[(speeds > grid[k]) & (speeds < grid[k + 1])]
+    sub = np.concatenate([[grid[k]], inner, [grid[k + 1]]])
+    known = None if end is None else spectra(matrix, inner) + [end]
+    return sub, track(matrix, sub, roots, vectors, known=known)
+
+
+def unstable_count(roots: np.ndarray, rounding: np.ndarray) -> np.ndarray:
+    """Growing roots (s,) among every eigenvalue at each speed (roots (s, N), rounding (s,) 1/s),
+    a conjugate pair counted once: whatever a root is (tracked or not, complex or real)."""
+    upper = roots.imag >= -np.sqrt(rounding[:, None] * np.abs(roots)) - rounding[:, None]
+    return np.sum(upper & (relative_growth(roots, rounding[:, None]) > 0), axis=1)
+
+
+def real_count(roots: np.ndarray, rounding: np.ndarray) -> np.ndarray:
+    """Real roots (s,) among every eigenvalue at each speed (roots (s, N), rounding (s,) 1/s)."""
+    return np.sum(is_real(roots, rounding[:, None]), axis=1)
+
+
+def _unexplained(
+    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, every: np.ndarray,
+    tolerance: float, flutter: Crossing | None, divergence: Crossing | None,
+) -> tuple[Crossing | None, Crossing | None]:
+    """The first flutter and divergence onsets, checked against the number of growing roots.
+
+    Where that number rises over a coarse interval by more than the onsets found inside it, a root
+    became unstable there that the coarse tracking lost (a tracking that swapped roots across a
+    coarse step); where it rises and the number of real roots changes, a pair may have crossed
+    into growth and turned into two real roots before the next coarse speed (the tracked root
+    then continues on the decaying branch, and the other one's later passage through zero looks
+    like a divergence onset, 2 m/s after the flutter on a soft P2006T variant). Such an interval
+    is solved as the full sweep solves it: every sweep speed inside it, the roots tracked from
+    the interval's start, every crossing found (:func:`dpflutter.solve.critical.flutter_crossings`,
+    :func:`~dpflutter.solve.critical.divergence_crossings`). The intervals are taken in order until
+    no later one can hold a first onset of either kind.
+    """
+    rounding = matrix.rounding(grid)
+    counts, reals = unstable_count(every, rounding), real_count(every, rounding)
+    for k in np.flatnonzero(counts[1:] > counts[:-1]):
+        u0, u1 = grid[k], grid[k + 1]
+        if flutter is not None and divergence is not None and u0 >= max(flutter.speed, divergence.speed):
+            break
+        inside = sum(c is not None and u0 < c.speed <= u1 for c in (flutter, divergence))
+        if counts[k + 1] - counts[k] <= inside and reals[k + 1] == reals[k]:
+            continue
+        sub = np.concatenate([[u0], speeds[(speeds > u0) & (speeds < u1)], [u1]])
+        fine = track(matrix, sub, tracked.roots[k], tracked.vectors[k])
+        spectra_every = np.concatenate([every[k : k + 1], eigenvalues(matrix, sub[1:])])
+        found = flutter_crossings(matrix, sub, fine.roots, tolerance, fine.vectors)
+        found += divergence_crossings(matrix, sub, spectra_every, tolerance)
+        for c in found:
+            if not c.onset:
+                continue
+            if c.kind == "flutter" and (flutter is None or c.speed < flutter.speed):
+                flutter = c
+            if c.kind == "divergence" and (divergence is None or c.speed < divergence.speed):
+                divergence = c
+    return flutter, divergence
 
 
 def _tracked_slopes(matrix: ParametricMatrix, grid: np.ndarray, tracked: Tracked, known: list[Spectrum],
@@ -121,14 +226,21 @@ def _hermite(u0: float, u1: float, values: tuple, slopes: tuple, speeds: np.ndar
 
 def _hump_suspects(grid: np.ndarray, roots: np.ndarray, slopes: np.ndarray, rounding: np.ndarray,
                    growth: np.ndarray, real: np.ndarray) -> np.ndarray:
-    """(g - 1, m): intervals stable at both ends where the Hermite interpolant of Re(root) exceeds
-    the rounding level (1/s) inside: a hump may hide there."""
+    """(g - 1, m): intervals stable at both ends where a hump may hide: the Hermite interpolant of
+    Re(root) rises inside above its higher end by a bump that, counted twice, reaches the rounding
+    level (1/s).
+
+    Twice: the interpolant flattens a hump that is narrow against the interval (a HALE variant's
+    rose 1.2 1/s inside a 5 m/s interval, its interpolant 0.28 1/s), so a bump of the interpolant
+    is taken as an estimate of the hump's height with an error as large as itself. A root whose
+    damping barely changes inside the interval is not followed."""
     t = HUMP_SAMPLES[:, None, None]  # (T, 1, 1) against (g - 1, m)
     h = np.diff(grid)[None, :, None]
     re, rate = roots.real, slopes.real
     peak = _hermite(0.0, 1.0, (re[:-1], re[1:]), (h * rate[:-1], h * rate[1:]), t).max(axis=0)
+    bump = peak - np.maximum(re[:-1], re[1:])
     level = np.maximum(rounding[:-1], rounding[1:])
-    return (peak > level) & (growth[:-1] <= 0) & (growth[1:] <= 0) & ~real[:-1] & ~real[1:]
+    return (peak + np.maximum(bump, 0.0) > level) & (growth[:-1] <= 0) & (growth[1:] <= 0) & ~real[:-1] & ~real[1:]
 
 
 def _hump_onset(matrix: ParametricMatrix, speeds: np.ndarray, bracket: tuple, roots: tuple, slopes: tuple,
@@ -159,19 +271,23 @@ def _hump_onset(matrix: ParametricMatrix, speeds: np.ndarray, bracket: tuple, ro
 
 
 def _first_flutter(
-    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, slopes: np.ndarray, tolerance: float
+    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, slopes: np.ndarray, tolerance: float,
+    fine: dict[int, tuple[np.ndarray, Tracked]] | None = None,
 ) -> Crossing | None:
     """The lowest flutter onset: refine every mode that starts to grow in the first interval where
     one does or where a hump may hide (:func:`_hump_suspects`); the next such interval if none of
-    them is an onset of a complex root there. slopes: d(root)/dU of the tracked roots (g, m)."""
+    them is an onset of a complex root there. slopes: d(root)/dU of the tracked roots (g, m).
+    fine: intervals tracked over the sweep's own speeds (:func:`_coarse_track`), whose crossings
+    are found as the full sweep finds them (:func:`dpflutter.solve.critical.flutter_crossings`)."""
+    fine = {} if fine is None else fine
     roots = tracked.roots
     rounding = matrix.rounding(grid)[:, None]
     growth = relative_growth(roots, rounding)
     positive = growth > 0
     real = is_real(roots, rounding)
-    rising = ~positive[:-1] & positive[1:] & ~real[:-1] & ~real[1:]
+    rising = ~positive[:-1] & positive[1:]  # real at an end too: flutter_crossing decides at the crossing
     hump = _hump_suspects(grid, roots, slopes, rounding, growth, real)
-    intervals = np.flatnonzero(rising.any(axis=1) | hump.any(axis=1))
+    intervals = sorted(set(np.flatnonzero(rising.any(axis=1) | hump.any(axis=1))) | set(fine))
 
     def first_in(k: int) -> Crossing | None:
         u0, u1 = grid[k], grid[k + 1]
@@ -210,7 +326,12 @@ def _first_flutter(
             flutter_crossing(matrix, mode_root(mode), (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
             for mode in np.flatnonzero(rising[k])
         ]
-        crossings = [c for c in crossings if c is not None]  # None: the root turned real (divergence)
+        if any(c is None for c in crossings):
+            # a rising root that is real where its growth changes sign: a pair met or left the real
+            # axis inside the interval (a divergence and its recovery before a pair grows, on a soft
+            # P2006T variant), so which root grows first is found as the full sweep finds it
+            fine[k] = fine_track(matrix, grid, speeds, k, roots[k], tracked.vectors[k])
+            return min(fine_in(k), key=lambda c: c.speed, default=None)
         return min(crossings, key=lambda c: c.speed) if crossings else None
 
     def humps_in(k: int) -> list[Crossing | None]:
@@ -220,8 +341,15 @@ def _first_flutter(
             for m in np.flatnonzero(hump[k])
         ]
 
+    def fine_in(k: int) -> list[Crossing]:
+        sub, again = fine[k]
+        return [c for c in flutter_crossings(matrix, sub, again.roots, tolerance, again.vectors) if c.onset]
+
     for k in intervals:
-        found = [c for c in ([first_in(k)] if rising[k].any() else []) + humps_in(k) if c is not None]
+        if k in fine:
+            found = fine_in(k)
+        else:
+            found = [c for c in ([first_in(k)] if rising[k].any() else []) + humps_in(k) if c is not None]
         if found:
             return min(found, key=lambda c: c.speed)
     return None
@@ -230,21 +358,25 @@ def _first_flutter(
 def _first_divergence(
     matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tolerance: float, roots: np.ndarray
 ) -> Crossing | None:
-    """The lowest divergence onset, bracketed on the sweep speeds inside the suspect coarse intervals.
+    """The lowest divergence onset, bracketed on the sweep's own speeds, then bisected.
 
-    roots: every eigenvalue at each coarse speed (g, N)."""
+    roots: every eigenvalue at each coarse speed (g, N). The sign of det A is taken at every sweep
+    speed (one batched LU for those between the coarse ones, a few % of an eigenvalue solve
+    each), not only inside coarse intervals whose ends differ: a real root can cross zero and
+    come back inside one coarse interval (it did by 4 m/s on a 20 m/s step, on a soft P2006T
+    variant), and the full sweep, which sees every sweep speed, reports that onset.
+    """
     signs = determinant_sign(roots)
-    counts = positive_real_count(roots, matrix.rounding(grid))
-    suspect = (signs[1:] * signs[:-1] < 0) | (counts[1:] != counts[:-1])
-    for k in np.flatnonzero(suspect):
-        inner = speeds[(speeds > grid[k]) & (speeds < grid[k + 1])]
-        sub = np.concatenate([[grid[k]], inner, [grid[k + 1]]])
-        sub_signs = np.concatenate([[signs[k]], matrix_determinant_sign(matrix, inner), [signs[k + 1]]])
-        for j in np.flatnonzero(sub_signs[1:] * sub_signs[:-1] < 0):
-            # from no real unstable root, the first sign change is an onset (0 -> odd count)
-            stable = counts[k] == 0 and j == np.flatnonzero(sub_signs[1:] * sub_signs[:-1] < 0)[0]
-            before, after = (0, 1) if stable else positive_real_count(eigenvalues(matrix, sub[j : j + 2]), matrix.rounding(sub[j : j + 2]))
-            if after >= before:
-                bracket = (sub[j], sub[j + 1], sub_signs[j], sub_signs[j + 1])
-                return divergence_crossing(matrix, bracket, True, tolerance)
+    inner = speeds[(speeds > grid[0]) & (speeds < grid[-1]) & ~np.isin(speeds, grid)]
+    fine = np.concatenate([grid, inner])
+    order = np.argsort(fine, kind="stable")
+    fine = fine[order]
+    fine_signs = np.concatenate([signs, matrix_determinant_sign(matrix, inner)])[order]
+    for j in np.flatnonzero(fine_signs[1:] * fine_signs[:-1] < 0):
+        # an onset if the real unstable roots do not become fewer (as the full sweep decides): not
+        # known from the coarse speeds, since a pair can turn into two growing real roots between them
+        pair = fine[j : j + 2]
+        before, after = positive_real_count(eigenvalues(matrix, pair), matrix.rounding(pair))
+        if after >= before:
+            return divergence_crossing(matrix, (pair[0], pair[1], fine_signs[j], fine_signs[j + 1]), True, tolerance)
     return None
