@@ -46,7 +46,7 @@ def test_critical_speeds_keys(model):
 
 
 #: Configurations on which the fast search once disagreed with the full sweep (found by comparing
-#: the two on ~2,500 random variants of the P2006T, Goland and HALE models, wide ranges of
+#: the two on 5,314 random variants of the P2006T, Goland and HALE models, wide ranges of
 #: stiffness, mass, axes, propellers and altitude); each model's name says what happens in it.
 #: The physics of each: docs/theory.md, sec. 6 ("What the fast search must not miss").
 REGRESSIONS = sorted((Path(__file__).resolve().parent / "data" / "fast_search").glob("*.yaml"))
@@ -55,7 +55,7 @@ REGRESSIONS = sorted((Path(__file__).resolve().parent / "data" / "fast_search").
 @pytest.mark.parametrize("path", REGRESSIONS, ids=lambda p: p.stem)
 def test_fast_search_sees_what_the_full_sweep_sees(path):
     """Critical, flutter and divergence speeds of the fast search equal the full sweep's, within
-    two speed tolerances (both refine to one). Before the fix, these differed by 2-115 m/s."""
+    two speed tolerances (both refine to one). Before the fix, one of their speeds differed by 2-162 m/s."""
     model = dpflutter.load_model(path)
     bound = 2 * model.analysis.speed_tolerance
     full = analyze(model, "coupled").summary()

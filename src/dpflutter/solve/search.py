@@ -5,9 +5,9 @@ coarse interval where a tracked oscillatory root starts to grow (flutter) is ref
 method on that root's growth Re(root)/|root|; at each trial speed the root is the eigenvalue
 nearest its linear prediction from the two nearest speeds solved, found by inverse iteration
 (:mod:`dpflutter.solve.inverse`), or, when that is not clear-cut, continued with the whole
-spectrum from the nearest speed solved (:func:`dpflutter.solve.tracking.step`, with halving). Divergence: the coarse intervals where det A(U) changes sign or the
-number of real unstable roots changes are searched on the sweep's own speeds by the sign of
-det A (a batched LU, cheap), and the first sign change that is an onset is bisected.
+spectrum from the nearest speed solved (:func:`dpflutter.solve.tracking.step`, with halving).
+Divergence: the sign of det A(U) is taken on the sweep's own speeds (a batched LU, cheap), and
+the first sign change that is an onset is bisected.
 
 A flutter hump (growth positive, then negative again) that starts and ends inside one coarse
 interval leaves no sign change on the coarse grid. So each tracked root's d(root)/dU is taken at
@@ -16,9 +16,16 @@ where the cubic Hermite interpolant of Re(root) through the end values and slope
 rounding level inside an interval whose ends are both stable, that root is followed over the
 sweep's own speeds inside it by inverse iteration: a hump is then found wherever the full sweep
 would see it. The interpolant's error is h^4 max|d^4 Re(root)/dU^4| / 384 (h the coarse step;
-Davis, *Interpolation and Approximation*, sec. 3.5): what is left unseen is a hump narrower than
-the interpolant can show, the end slopes giving no hint of it. A divergence onset and recovery
-inside one coarse interval are not seen. Nothing here knows about wings.
+Davis, *Interpolation and Approximation*, sec. 3.5), and it flattens narrow humps, so its bump is
+counted twice (:func:`_hump_suspects`).
+
+Where the coarse grid cannot follow the roots, the sweep's own speeds are used, as the full sweep
+uses them: a coarse interval in which a tracked root turns real or complex (a pair meeting or
+leaving the real axis, :func:`_coarse_track`), one whose rising root is real at its refined
+crossing, and one in which the number of growing roots of the whole spectrum rises beyond what
+the onsets found explain (:func:`_unexplained`). The sign of det A is taken at every sweep speed,
+so a divergence and its recovery inside one coarse interval are seen (docs/theory.md, sec. 6,
+"What the fast search must not miss"). Nothing here knows about wings.
 """
 
 from __future__ import annotations
