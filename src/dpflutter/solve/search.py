@@ -36,7 +36,6 @@ from dpflutter.solve.critical import (
     Crossing,
     determinant_sign,
     divergence_crossing,
-    divergence_crossings,
     flutter_crossing,
     flutter_crossings,
     interpolated_root,
@@ -92,7 +91,7 @@ def first_onsets(
     slopes = _tracked_slopes(matrix, grid, tracked, known, start_left)
     flutter = _first_flutter(matrix, grid, speeds, tracked, slopes, tolerance, fine)
     divergence = _first_divergence(matrix, grid, speeds, tolerance, every)
-    flutter, divergence = _unexplained(matrix, grid, speeds, tracked, every, tolerance, flutter, divergence)
+    flutter = _unexplained(matrix, grid, speeds, tracked, known, every, fine, tolerance, flutter, divergence)
     return grid, tracked, [c for c in (flutter, divergence) if c is not None]
 
 
@@ -158,10 +157,11 @@ def real_count(roots: np.ndarray, rounding: np.ndarray) -> np.ndarray:
 
 
 def _unexplained(
-    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, every: np.ndarray,
-    tolerance: float, flutter: Crossing | None, divergence: Crossing | None,
-) -> tuple[Crossing | None, Crossing | None]:
-    """The first flutter and divergence onsets, checked against the number of growing roots.
+    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, known: list[Spectrum],
+    every: np.ndarray, fine: dict[int, tuple[np.ndarray, Tracked]], tolerance: float,
+    flutter: Crossing | None, divergence: Crossing | None,
+) -> Crossing | None:
+    """The first flutter onset, checked against the number of growing roots of the whole spectrum.
 
     Where that number rises over a coarse interval by more than the onsets found inside it, a root
     became unstable there that the coarse tracking lost (a tracking that swapped roots across a
@@ -169,33 +169,29 @@ def _unexplained(
     into growth and turned into two real roots before the next coarse speed (the tracked root
     then continues on the decaying branch, and the other one's later passage through zero looks
     like a divergence onset, 2 m/s after the flutter on a soft P2006T variant). Such an interval
-    is solved as the full sweep solves it: every sweep speed inside it, the roots tracked from
-    the interval's start, every crossing found (:func:`dpflutter.solve.critical.flutter_crossings`,
-    :func:`~dpflutter.solve.critical.divergence_crossings`). The intervals are taken in order until
-    no later one can hold a first onset of either kind.
+    is solved as the full sweep solves it: the roots tracked from the interval's start over the
+    sweep's own speeds (:func:`fine_track`, kept in ``fine``), every flutter onset there
+    (:func:`dpflutter.solve.critical.flutter_crossings`). The intervals are taken in order up to
+    the first flutter found; divergence needs no such check (:func:`_first_divergence` takes
+    the sign of det A at every sweep speed). known: the spectra at grid[1:].
     """
     rounding = matrix.rounding(grid)
     counts, reals = unstable_count(every, rounding), real_count(every, rounding)
     for k in np.flatnonzero(counts[1:] > counts[:-1]):
         u0, u1 = grid[k], grid[k + 1]
-        if flutter is not None and divergence is not None and u0 >= max(flutter.speed, divergence.speed):
+        if flutter is not None and u0 >= flutter.speed:
             break
         inside = sum(c is not None and u0 < c.speed <= u1 for c in (flutter, divergence))
         if counts[k + 1] - counts[k] <= inside and reals[k + 1] == reals[k]:
             continue
-        sub = np.concatenate([[u0], speeds[(speeds > u0) & (speeds < u1)], [u1]])
-        fine = track(matrix, sub, tracked.roots[k], tracked.vectors[k])
-        spectra_every = np.concatenate([every[k : k + 1], eigenvalues(matrix, sub[1:])])
-        found = flutter_crossings(matrix, sub, fine.roots, tolerance, fine.vectors)
-        found += divergence_crossings(matrix, sub, spectra_every, tolerance)
-        for c in found:
-            if not c.onset:
-                continue
-            if c.kind == "flutter" and (flutter is None or c.speed < flutter.speed):
-                flutter = c
-            if c.kind == "divergence" and (divergence is None or c.speed < divergence.speed):
-                divergence = c
-    return flutter, divergence
+        if k not in fine:
+            fine[k] = fine_track(matrix, grid, speeds, k, tracked.roots[k], tracked.vectors[k], known[k])
+        sub, again = fine[k]
+        onsets = [c for c in flutter_crossings(matrix, sub, again.roots, tolerance, again.vectors) if c.onset]
+        first = min(onsets, key=lambda c: c.speed, default=None)
+        if first is not None and (flutter is None or first.speed < flutter.speed):
+            flutter = first
+    return flutter
 
 
 def _tracked_slopes(matrix: ParametricMatrix, grid: np.ndarray, tracked: Tracked, known: list[Spectrum],
