@@ -80,15 +80,18 @@ def flutter_crossings(
     matrix: ParametricMatrix, speeds: np.ndarray, tracked: np.ndarray, tolerance: float,
     vectors: np.ndarray | None = None,
 ) -> list[Crossing]:
-    """Every sign change of Re(root) of every oscillatory tracked root, refined to ``tolerance`` m/s.
+    """Every sign change of Re(root) of every tracked root that is complex where it crosses,
+    refined to ``tolerance`` m/s.
 
+    A root that is real at one end of the interval is refined too, and the crossing decides: a
+    pair can grow and then turn into two real roots before the next speed (flutter), or a real
+    root pass through zero (divergence, found from det A: :func:`flutter_crossing` returns None).
     vectors: the tracked roots' unit eigenvectors (s, N, m), if known: the refinement's trial
     roots are then found by inverse iteration from them (one LU each), not by dense solves.
     """
     out = []
     rounding = matrix.rounding(speeds)
     growth = relative_growth(tracked, rounding[:, None])
-    real = is_real(tracked, rounding[:, None])
     for mode in range(tracked.shape[1]):
         signs = growth[:, mode] > 0
         for k in np.flatnonzero(signs[1:] != signs[:-1]):
