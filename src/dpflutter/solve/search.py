@@ -364,22 +364,23 @@ def _first_divergence(
     """The lowest divergence onset, bracketed on the sweep's own speeds, then bisected.
 
     roots: every eigenvalue at each coarse speed (g, N). The sign of det A is taken at every sweep
-    speed (one batched LU for those between the coarse ones, a few % of an eigenvalue solve
-    each), not only inside coarse intervals whose ends differ: a real root can cross zero and
-    come back inside one coarse interval (it did by 4 m/s on a 20 m/s step, on a soft P2006T
-    variant), and the full sweep, which sees every sweep speed, reports that onset.
+    speed, coarse interval by coarse interval up to the first onset (one batched LU each, a few %
+    of an eigenvalue solve a speed), not only inside coarse intervals whose ends differ: a real
+    root can cross zero and come back inside one coarse interval (it did by 4 m/s on a 20 m/s
+    step, on a soft P2006T variant), and the full sweep, which sees every sweep speed, reports
+    that onset.
     """
     signs = determinant_sign(roots)
-    inner = speeds[(speeds > grid[0]) & (speeds < grid[-1]) & ~np.isin(speeds, grid)]
-    fine = np.concatenate([grid, inner])
-    order = np.argsort(fine, kind="stable")
-    fine = fine[order]
-    fine_signs = np.concatenate([signs, matrix_determinant_sign(matrix, inner)])[order]
-    for j in np.flatnonzero(fine_signs[1:] * fine_signs[:-1] < 0):
-        # an onset if the real unstable roots do not become fewer (as the full sweep decides): not
-        # known from the coarse speeds, since a pair can turn into two growing real roots between them
-        pair = fine[j : j + 2]
-        before, after = positive_real_count(eigenvalues(matrix, pair), matrix.rounding(pair))
-        if after >= before:
-            return divergence_crossing(matrix, (pair[0], pair[1], fine_signs[j], fine_signs[j + 1]), True, tolerance)
+    for k in range(grid.size - 1):
+        inner = speeds[(speeds > grid[k]) & (speeds < grid[k + 1])]
+        sub = np.concatenate([[grid[k]], inner, [grid[k + 1]]])
+        sub_signs = np.concatenate([[signs[k]], matrix_determinant_sign(matrix, inner), [signs[k + 1]]]) \
+            if inner.size else signs[k : k + 2]
+        for j in np.flatnonzero(sub_signs[1:] * sub_signs[:-1] < 0):
+            # an onset if the real unstable roots do not become fewer (as the full sweep decides): not
+            # known from the coarse speeds, since a pair can turn into two growing real roots between them
+            pair = sub[j : j + 2]
+            before, after = positive_real_count(eigenvalues(matrix, pair), matrix.rounding(pair))
+            if after >= before:
+                return divergence_crossing(matrix, (pair[0], pair[1], sub_signs[j], sub_signs[j + 1]), True, tolerance)
     return None
