@@ -52,7 +52,14 @@ def test_critical_speeds_keys(model):
 REGRESSIONS = sorted((Path(__file__).resolve().parent / "data" / "fast_search").glob("*.yaml"))
 
 
-@pytest.mark.parametrize("path", REGRESSIONS, ids=lambda p: p.stem)
+#: The two disagreements left (docs/performance.md, "Known limits of the fast search"): strict
+#: expected failures, so that a change that mends one is told to move it to REGRESSIONS.
+KNOWN_LIMITS = sorted((Path(__file__).resolve().parent / "data" / "fast_search_known").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", REGRESSIONS + [
+    pytest.param(p, marks=pytest.mark.xfail(strict=True, reason="known limit of the fast search")) for p in KNOWN_LIMITS
+], ids=lambda p: p.stem)
 def test_fast_search_sees_what_the_full_sweep_sees(path):
     """Critical, flutter and divergence speeds of the fast search equal the full sweep's, within
     two speed tolerances (both refine to one). Before the fix, one of their speeds differed by 2-162 m/s."""
