@@ -107,6 +107,8 @@ def _coarse_track(
     pair (or which other real root) continues the tracked one. On a HALE variant the coarse
     tracking took a lag root for a pair on its way back from the axis, and lost the pair's
     flutter. The sweep's speeds are the full sweep's, so the roots continue as it continues them.
+    Once a complex tracked root grows at a coarse speed, the first flutter lies at or below it,
+    and later intervals are left coarse.
     """
     if start_vectors is None:
         first = spectra(matrix, grid[:1])[0]
@@ -116,18 +118,22 @@ def _coarse_track(
     roots[0], vectors[0] = start, start_vectors
     rounding = matrix.rounding(grid)
     slope = np.zeros(start.size, dtype=complex)
-    fine, extra = {}, 0
+    fine, extra, fluttered = {}, 0, False
     for k in range(1, grid.size):
         left = [SEARCH_BUDGET]
         roots[k], vectors[k], slope = step(matrix, grid[k - 1], grid[k], roots[k - 1], vectors[k - 1], slope, known[k - 1], 0, left)
         extra += SEARCH_BUDGET - left[0]
-        turned = is_real(roots[k - 1], rounding[k - 1]) != is_real(roots[k], rounding[k])
+        real = is_real(roots[k - 1], rounding[k - 1]), is_real(roots[k], rounding[k])
+        turned = real[0] != real[1]
         inner = speeds[(speeds > grid[k - 1]) & (speeds < grid[k])]
-        if np.any(turned) and inner.size:
+        if np.any(turned) and inner.size and not fluttered:
             sub, again = fine[k - 1] = fine_track(matrix, grid, speeds, k - 1, roots[k - 1], vectors[k - 1], known[k - 1])
             extra += inner.size + again.extra_solves
             roots[k], vectors[k] = again.roots[-1], again.vectors[-1]
             slope = (again.roots[-1] - again.roots[-2]) / (sub[-1] - sub[-2])
+        # a complex tracked root grows here: the first flutter lies at or below this speed, so
+        # later intervals are not tracked again (the 6-propeller wing's pairs turn real at 242 m/s)
+        fluttered = fluttered or bool(np.any((relative_growth(roots[k], rounding[k]) > 0) & ~is_real(roots[k], rounding[k])))
     return Tracked(roots, vectors, extra), fine
 
 
@@ -163,8 +169,9 @@ def _unexplained(
 ) -> Crossing | None:
     """The first flutter onset, checked against the number of growing roots of the whole spectrum.
 
-    Where that number rises over a coarse interval by more than the onsets found inside it, a root
-    became unstable there that the coarse tracking lost (a tracking that swapped roots across a
+    Where that number rises over a coarse interval by more than the tracked roots that start to grow
+    there and a divergence onset inside explain, a root became unstable there that the coarse
+    tracking lost (a tracking that swapped roots across a
     coarse step); where it rises and the number of real roots changes, a pair may have crossed
     into growth and turned into two real roots before the next coarse speed (the tracked root
     then continues on the decaying branch, and the other one's later passage through zero looks
@@ -177,12 +184,15 @@ def _unexplained(
     """
     rounding = matrix.rounding(grid)
     counts, reals = unstable_count(every, rounding), real_count(every, rounding)
+    tracked_growing = np.sum(relative_growth(tracked.roots, rounding[:, None]) > 0, axis=1)
     for k in np.flatnonzero(counts[1:] > counts[:-1]):
         u0, u1 = grid[k], grid[k + 1]
         if flutter is not None and u0 >= flutter.speed:
             break
-        inside = sum(c is not None and u0 < c.speed <= u1 for c in (flutter, divergence))
-        if counts[k + 1] - counts[k] <= inside and reals[k + 1] == reals[k]:
+        # explained: tracked roots that start to grow (a cluster of identical propellers' modes
+        # grows together), and a divergence onset inside
+        explained = max(tracked_growing[k + 1] - tracked_growing[k], 0) + (divergence is not None and u0 < divergence.speed <= u1)
+        if counts[k + 1] - counts[k] <= explained and reals[k + 1] == reals[k]:
             continue
         if k not in fine:
             fine[k] = fine_track(matrix, grid, speeds, k, tracked.roots[k], tracked.vectors[k], known[k])
