@@ -119,21 +119,21 @@ def _coarse_track(
     rounding = matrix.rounding(grid)
     slope = np.zeros(start.size, dtype=complex)
     fine, extra, fluttered = {}, 0, False
+    real = is_real(start, rounding[0])
     for k in range(1, grid.size):
         left = [SEARCH_BUDGET]
         roots[k], vectors[k], slope = step(matrix, grid[k - 1], grid[k], roots[k - 1], vectors[k - 1], slope, known[k - 1], 0, left)
         extra += SEARCH_BUDGET - left[0]
-        real = is_real(roots[k - 1], rounding[k - 1]), is_real(roots[k], rounding[k])
-        turned = real[0] != real[1]
-        inner = speeds[(speeds > grid[k - 1]) & (speeds < grid[k])]
-        if np.any(turned) and inner.size and not fluttered:
+        was_real, real = real, is_real(roots[k], rounding[k])
+        if not fluttered and np.any(was_real != real) and np.any((speeds > grid[k - 1]) & (speeds < grid[k])):
             sub, again = fine[k - 1] = fine_track(matrix, grid, speeds, k - 1, roots[k - 1], vectors[k - 1], known[k - 1])
-            extra += inner.size + again.extra_solves
+            extra += sub.size - 2 + again.extra_solves
             roots[k], vectors[k] = again.roots[-1], again.vectors[-1]
             slope = (again.roots[-1] - again.roots[-2]) / (sub[-1] - sub[-2])
+            real = is_real(roots[k], rounding[k])
         # a complex tracked root grows here: the first flutter lies at or below this speed, so
         # later intervals are not tracked again (the 6-propeller wing's pairs turn real at 242 m/s)
-        fluttered = fluttered or bool(np.any((relative_growth(roots[k], rounding[k]) > 0) & ~is_real(roots[k], rounding[k])))
+        fluttered = fluttered or bool(np.any((roots[k].real > rounding[k]) & ~real))
     return Tracked(roots, vectors, extra), fine
 
 
