@@ -46,7 +46,7 @@ from dpflutter.solve.critical import (
 )
 from dpflutter.solve.inverse import left_eigenvector, nearest_eigenvalue
 from dpflutter.solve.parametric import ParametricMatrix
-from dpflutter.solve.tracking import Spectrum, Tracked, eigenvalues, nearest_root, spectra, step, track
+from dpflutter.solve.tracking import Spectrum, Tracked, eigenvalues, nearest_root, spectra, step, track, track_arrays
 
 #: Every COARSE_STRIDE-th speed of the sweep grid is on the coarse grid (146 points: 16 coarse).
 COARSE_STRIDE = 10
@@ -110,12 +110,7 @@ def _coarse_track(
     Once a complex tracked root grows at a coarse speed, the first flutter lies at or below it,
     and later intervals are left coarse.
     """
-    if start_vectors is None:
-        first = spectra(matrix, grid[:1])[0]
-        start_vectors = first.vectors[:, np.argmin(np.abs(start[:, None] - first.values[None, :]), axis=1)]
-    roots = np.empty((grid.size, start.size), dtype=complex)
-    vectors = np.empty((grid.size, matrix.size, start.size), dtype=complex)
-    roots[0], vectors[0] = start, start_vectors
+    roots, vectors = track_arrays(matrix, grid, start, start_vectors)
     rounding = matrix.rounding(grid)
     slope = np.zeros(start.size, dtype=complex)
     fine, extra, fluttered = {}, 0, False

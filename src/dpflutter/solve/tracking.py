@@ -207,6 +207,20 @@ def step(
     return roots1, candidates.vectors[:, cols], (roots1 - roots0) / (u1 - u0)
 
 
+def track_arrays(
+    matrix: ParametricMatrix, speeds: np.ndarray, start: np.ndarray, start_vectors: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Roots (s, m) and unit eigenvectors (s, N, m) of a track over ``speeds``, filled at speeds[0]
+    with ``start`` and ``start_vectors`` (None: the eigenvectors of the roots nearest ``start``)."""
+    if start_vectors is None:
+        first = spectra(matrix, speeds[:1])[0]
+        start_vectors = first.vectors[:, np.argmin(np.abs(start[:, None] - first.values[None, :]), axis=1)]
+    roots = np.empty((speeds.size, start.size), dtype=complex)
+    vectors = np.empty((speeds.size, matrix.size, start.size), dtype=complex)
+    roots[0], vectors[0] = start, start_vectors
+    return roots, vectors
+
+
 def track(
     matrix: ParametricMatrix,
     speeds: np.ndarray,
@@ -223,12 +237,7 @@ def track(
     solves one step may spend on halving.
     """
     speeds = np.asarray(speeds, dtype=float)
-    if start_vectors is None:
-        first = spectra(matrix, speeds[:1])[0]
-        start_vectors = first.vectors[:, np.argmin(np.abs(start[:, None] - first.values[None, :]), axis=1)]
-    roots = np.empty((speeds.size, start.size), dtype=complex)
-    vectors = np.empty((speeds.size, matrix.size, start.size), dtype=complex)
-    roots[0], vectors[0] = start, start_vectors
+    roots, vectors = track_arrays(matrix, speeds, start, start_vectors)
     slope = np.zeros(start.size, dtype=complex)
     total = int(TRACK_BUDGET_SHARE * speeds.size) + budget
     spent = 0
