@@ -1,12 +1,10 @@
 """Fast critical-speed search: the first flutter and the first divergence onset, without the full sweep.
 
 The roots are tracked on a coarse subset of the sweep grid (every ``stride``-th speed); the first
-coarse interval where a tracked oscillatory root starts to grow (flutter) is refined by Brent's
-method on that root's growth Re(root)/|root|; at each trial speed the root is the eigenvalue
-nearest its linear prediction from the two nearest speeds solved, found by inverse iteration
-(:mod:`dpflutter.solve.inverse`), or, when that is not clear-cut, continued with the whole
-spectrum from the nearest speed solved (:func:`dpflutter.solve.tracking.step`, with halving).
-Divergence: the sign of det A(U) is taken on the sweep's own speeds (a batched LU, cheap), and
+coarse interval where a tracked root starts to grow (flutter) is solved as the full sweep solves
+it: the roots tracked over the sweep's own speeds inside it, every crossing refined by Brent's
+method (:func:`dpflutter.solve.critical.flutter_crossings`), so that another root's hump beside
+the onset is seen too. Divergence: the sign of det A(U) is taken on the sweep's own speeds (a batched LU, cheap), and
 the first sign change that is an onset is bisected.
 
 A flutter hump (growth positive, then negative again) that starts and ends inside one coarse
@@ -282,11 +280,12 @@ def _first_flutter(
     matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, slopes: np.ndarray, tolerance: float,
     fine: dict[int, tuple[np.ndarray, Tracked]] | None = None,
 ) -> Crossing | None:
-    """The lowest flutter onset: refine every mode that starts to grow in the first interval where
-    one does or where a hump may hide (:func:`_hump_suspects`); the next such interval if none of
-    them is an onset of a complex root there. slopes: d(root)/dU of the tracked roots (g, m).
-    fine: intervals tracked over the sweep's own speeds (:func:`_coarse_track`), whose crossings
-    are found as the full sweep finds them (:func:`dpflutter.solve.critical.flutter_crossings`)."""
+    """The lowest flutter onset, interval by interval: one where a tracked root starts to grow, or
+    that is already tracked over the sweep's own speeds (``fine``, :func:`_coarse_track`), is
+    solved as the full sweep solves it (:func:`fine_track`, then
+    :func:`dpflutter.solve.critical.flutter_crossings`); one where a hump may hide
+    (:func:`_hump_suspects`) has the suspect roots followed over those speeds. The first interval
+    with an onset of a complex root gives it. slopes: d(root)/dU of the tracked roots (g, m)."""
     fine = {} if fine is None else fine
     roots = tracked.roots
     rounding = matrix.rounding(grid)[:, None]
@@ -296,51 +295,6 @@ def _first_flutter(
     rising = ~positive[:-1] & positive[1:]  # real at an end too: flutter_crossing decides at the crossing
     hump = _hump_suspects(grid, roots, slopes, rounding, growth, real)
     intervals = sorted(set(np.flatnonzero(rising.any(axis=1) | hump.any(axis=1))) | set(fine))
-
-    def first_in(k: int) -> Crossing | None:
-        u0, u1 = grid[k], grid[k + 1]
-        slope = (roots[k + 1] - roots[k]) / (u1 - u0)
-        continued = {u0: (roots[k], tracked.vectors[k]), u1: (roots[k + 1], tracked.vectors[k + 1])}
-
-        def roots_at(u: float) -> np.ndarray:
-            """Tracked roots at u, continued from the nearest speed already solved (Brent's trials close in)."""
-            if u not in continued:
-                near = min(continued, key=lambda v: abs(v - u))
-                candidates = spectra(matrix, np.array([u]))[0]
-                r, v, _ = step(matrix, near, u, *continued[near], slope, candidates, 0, [SEARCH_BUDGET])
-                continued[u] = (r, v)
-            return continued[u][0]
-
-        def mode_root(mode: int):
-            """Root of one mode at trial speeds: nearest to the linear prediction from the two
-            nearest speeds solved, by inverse iteration; the whole spectrum when that is unclear."""
-            known = {u0: roots[k, mode], u1: roots[k + 1, mode]}
-            vector: list[np.ndarray | None] = [tracked.vectors[k, :, mode]]
-
-            def root_at(u: float) -> complex:
-                if u not in known:
-                    a, b = sorted(known, key=lambda v: abs(v - u))[:2]
-                    guess = known[a] + (known[b] - known[a]) * (u - a) / (b - a)
-                    found = nearest_eigenvalue(matrix.at(u), guess, vector[0])
-                    if found is None:
-                        known[u] = roots_at(u)[mode]
-                    else:
-                        known[u], vector[0] = found
-                return known[u]
-
-            return root_at
-
-        crossings = [
-            flutter_crossing(matrix, mode_root(mode), (u0, u1, growth[k, mode], growth[k + 1, mode]), mode, True, tolerance)
-            for mode in np.flatnonzero(rising[k])
-        ]
-        if any(c is None for c in crossings):
-            # a rising root that is real where its growth changes sign: a pair met or left the real
-            # axis inside the interval (a divergence and its recovery before a pair grows, on a soft
-            # P2006T variant), so which root grows first is found as the full sweep finds it
-            fine[k] = fine_track(matrix, grid, speeds, k, roots[k], tracked.vectors[k])
-            return min(fine_in(k), key=lambda c: c.speed, default=None)
-        return min(crossings, key=lambda c: c.speed) if crossings else None
 
     def humps_in(k: int) -> list[Crossing | None]:
         return [
@@ -354,10 +308,14 @@ def _first_flutter(
         return [c for c in flutter_crossings(matrix, sub, again.roots, tolerance, again.vectors) if c.onset]
 
     for k in intervals:
+        if k not in fine and rising[k].any():
+            # the interval of an onset is solved as the full sweep solves it: another root's hump
+            # beside the onset (191.4-198.2 m/s beside 194.7 m/s on a P2006T variant) is seen too
+            fine[k] = fine_track(matrix, grid, speeds, k, roots[k], tracked.vectors[k])
         if k in fine:
             found = fine_in(k)
         else:
-            found = [c for c in ([first_in(k)] if rising[k].any() else []) + humps_in(k) if c is not None]
+            found = [c for c in humps_in(k) if c is not None]
         if found:
             return min(found, key=lambda c: c.speed)
     return None
