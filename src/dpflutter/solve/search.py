@@ -28,6 +28,9 @@ so a divergence and its recovery inside one coarse interval are seen (docs/theor
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import cached_property
+
 import numpy as np
 
 from dpflutter.solve.critical import (
@@ -84,21 +87,38 @@ def first_onsets(
     speeds = np.asarray(speeds, dtype=float)
     grid = coarse_grid(speeds, stride)
     known = spectra(matrix, grid[1:], slopes=True)
-    tracked, fine = _coarse_track(matrix, grid, speeds, start, start_vectors, known)
+    tracked, fine = _coarse_track(matrix, grid, speeds, start, start_vectors, known, tolerance)
     every = np.stack([roots0] + [s.every for s in known])
     slopes = _tracked_slopes(matrix, grid, tracked, known, start_left)
-    flutter = _first_flutter(matrix, grid, speeds, tracked, slopes, tolerance, fine)
+    flutter = _first_flutter(matrix, grid, speeds, tracked, known, slopes, tolerance, fine)
     divergence = _first_divergence(matrix, grid, speeds, tolerance, every)
     flutter = _unexplained(matrix, grid, speeds, tracked, known, every, fine, tolerance, flutter, divergence)
     return grid, tracked, [c for c in (flutter, divergence) if c is not None]
 
 
+@dataclass
+class FineInterval:
+    """A coarse interval solved as the full sweep solves it: the sweep's own speeds inside it (m/s,
+    both ends included) and the roots tracked over them (:func:`fine_track`)."""
+
+    matrix: ParametricMatrix
+    speeds: np.ndarray
+    tracked: Tracked
+    tolerance: float
+
+    @cached_property
+    def onsets(self) -> list[Crossing]:
+        """Its flutter onsets, refined to ``tolerance`` m/s (:func:`dpflutter.solve.critical.flutter_crossings`)."""
+        found = flutter_crossings(self.matrix, self.speeds, self.tracked.roots, self.tolerance, self.tracked.vectors)
+        return [c for c in found if c.onset]
+
+
 def _coarse_track(
     matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, start: np.ndarray,
-    start_vectors: np.ndarray | None, known: list[Spectrum],
-) -> tuple[Tracked, dict[int, tuple[np.ndarray, Tracked]]]:
+    start_vectors: np.ndarray | None, known: list[Spectrum], tolerance: float,
+) -> tuple[Tracked, dict[int, FineInterval]]:
     """The roots ``start`` tracked over the coarse ``grid`` (spectra ``known`` at grid[1:]), and the
-    coarse intervals tracked again over the sweep's own ``speeds`` inside them: {k: (speeds, Tracked)}.
+    coarse intervals tracked again over the sweep's own ``speeds`` inside them: {k: FineInterval}.
 
     An interval is tracked again where a tracked root is real at one end and complex at the other:
     a pair met or left the real axis inside it, and a coarse step cannot tell which root of the
@@ -119,7 +139,8 @@ def _coarse_track(
         extra += SEARCH_BUDGET - left[0]
         was_real, real = real, is_real(roots[k], rounding[k])
         if not fluttered and np.any(was_real != real) and np.any((speeds > grid[k - 1]) & (speeds < grid[k])):
-            sub, again = fine[k - 1] = fine_track(matrix, grid, speeds, k - 1, roots[k - 1], vectors[k - 1], known[k - 1])
+            interval = fine[k - 1] = fine_track(matrix, grid, speeds, k - 1, roots[k - 1], vectors[k - 1], known[k - 1], tolerance)
+            sub, again = interval.speeds, interval.tracked
             extra += sub.size - 2 + again.extra_solves
             roots[k], vectors[k] = again.roots[-1], again.vectors[-1]
             slope = (again.roots[-1] - again.roots[-2]) / (sub[-1] - sub[-2])
@@ -132,21 +153,20 @@ def _coarse_track(
 
 def fine_track(
     matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, k: int, roots: np.ndarray, vectors: np.ndarray,
-    end: Spectrum | None = None,
-) -> tuple[np.ndarray, Tracked]:
-    """The coarse interval grid[k]..grid[k + 1] over the sweep's own ``speeds`` inside it, and the
-    roots (m,) with unit eigenvectors (N, m) given at grid[k] tracked over them; end: the
-    spectrum at grid[k + 1] if known."""
+    end: Spectrum, tolerance: float,
+) -> FineInterval:
+    """The coarse interval grid[k]..grid[k + 1] over the sweep's own ``speeds`` inside it, the roots
+    (m,) with unit eigenvectors (N, m) given at grid[k] tracked over them; end: the spectrum at
+    grid[k + 1] (known from the coarse grid); tolerance: of its onsets, m/s."""
     inner = speeds[(speeds > grid[k]) & (speeds < grid[k + 1])]
     sub = np.concatenate([[grid[k]], inner, [grid[k + 1]]])
-    known = None if end is None else spectra(matrix, inner) + [end]
-    return sub, track(matrix, sub, roots, vectors, known=known)
+    return FineInterval(matrix, sub, track(matrix, sub, roots, vectors, known=spectra(matrix, inner) + [end]), tolerance)
 
 
 def unstable_count(roots: np.ndarray, rounding: np.ndarray) -> np.ndarray:
     """Growing roots (s,) among every eigenvalue at each speed (roots (s, N), rounding (s,) 1/s),
     a conjugate pair counted once: whatever a root is (tracked or not, complex or real)."""
-    upper = roots.imag >= -np.sqrt(rounding[:, None] * np.abs(roots)) - rounding[:, None]
+    upper = (roots.imag >= 0) | is_real(roots, rounding[:, None])
     return np.sum(upper & (relative_growth(roots, rounding[:, None]) > 0), axis=1)
 
 
@@ -157,7 +177,7 @@ def real_count(roots: np.ndarray, rounding: np.ndarray) -> np.ndarray:
 
 def _unexplained(
     matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, known: list[Spectrum],
-    every: np.ndarray, fine: dict[int, tuple[np.ndarray, Tracked]], tolerance: float,
+    every: np.ndarray, fine: dict[int, FineInterval], tolerance: float,
     flutter: Crossing | None, divergence: Crossing | None,
 ) -> Crossing | None:
     """The first flutter onset, checked against the number of growing roots of the whole spectrum.
@@ -188,10 +208,8 @@ def _unexplained(
         if counts[k + 1] - counts[k] <= explained and reals[k + 1] == reals[k]:
             continue
         if k not in fine:
-            fine[k] = fine_track(matrix, grid, speeds, k, tracked.roots[k], tracked.vectors[k], known[k])
-        sub, again = fine[k]
-        onsets = [c for c in flutter_crossings(matrix, sub, again.roots, tolerance, again.vectors) if c.onset]
-        first = min(onsets, key=lambda c: c.speed, default=None)
+            fine[k] = fine_track(matrix, grid, speeds, k, tracked.roots[k], tracked.vectors[k], known[k], tolerance)
+        first = min(fine[k].onsets, key=lambda c: c.speed, default=None)  # found once, if the flutter search looked here too
         if first is not None and (flutter is None or first.speed < flutter.speed):
             flutter = first
     return flutter
@@ -277,16 +295,16 @@ def _hump_onset(matrix: ParametricMatrix, speeds: np.ndarray, bracket: tuple, ro
 
 
 def _first_flutter(
-    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, slopes: np.ndarray, tolerance: float,
-    fine: dict[int, tuple[np.ndarray, Tracked]] | None = None,
+    matrix: ParametricMatrix, grid: np.ndarray, speeds: np.ndarray, tracked: Tracked, known: list[Spectrum],
+    slopes: np.ndarray, tolerance: float, fine: dict[int, FineInterval],
 ) -> Crossing | None:
     """The lowest flutter onset, interval by interval: one where a tracked root starts to grow, or
     that is already tracked over the sweep's own speeds (``fine``, :func:`_coarse_track`), is
     solved as the full sweep solves it (:func:`fine_track`, then
     :func:`dpflutter.solve.critical.flutter_crossings`); one where a hump may hide
     (:func:`_hump_suspects`) has the suspect roots followed over those speeds. The first interval
-    with an onset of a complex root gives it. slopes: d(root)/dU of the tracked roots (g, m)."""
-    fine = {} if fine is None else fine
+    with an onset of a complex root gives it. known: the spectra at grid[1:]; slopes: d(root)/dU
+    of the tracked roots (g, m); fine: filled with the intervals solved here."""
     roots = tracked.roots
     rounding = matrix.rounding(grid)[:, None]
     growth = relative_growth(roots, rounding)
@@ -303,17 +321,13 @@ def _first_flutter(
             for m in np.flatnonzero(hump[k])
         ]
 
-    def fine_in(k: int) -> list[Crossing]:
-        sub, again = fine[k]
-        return [c for c in flutter_crossings(matrix, sub, again.roots, tolerance, again.vectors) if c.onset]
-
     for k in intervals:
         if k not in fine and rising[k].any():
             # the interval of an onset is solved as the full sweep solves it: another root's hump
             # beside the onset (191.4-198.2 m/s beside 194.7 m/s on a P2006T variant) is seen too
-            fine[k] = fine_track(matrix, grid, speeds, k, roots[k], tracked.vectors[k])
+            fine[k] = fine_track(matrix, grid, speeds, k, roots[k], tracked.vectors[k], known[k], tolerance)
         if k in fine:
-            found = fine_in(k)
+            found = fine[k].onsets
         else:
             found = [c for c in humps_in(k) if c is not None]
         if found:
