@@ -58,6 +58,27 @@ def test_one_newton_step_from_a_tolerance_bracket_is_enough():
     assert abs(point.speed - 1.0) < 1e-12
 
 
+def test_onset_above_zero_by_the_rounding_level_is_found_from_a_tight_window():
+    """A search puts an onset where Re s exceeds the rounding level (relative_growth), which lies
+    rounding / (d Re s/dU) above Re s = 0: with a speed tolerance below that offset, Newton's step
+    to Re s = 0 must still be taken. Regression: a full-order Goland variant at a 1e-6 m/s
+    tolerance, where the offset was 7e-6 m/s, had "no derivative" (benchmarks/sensitivities_vs_differences.py).
+
+    The oscillator (flutter at U = 1, d Re s/dU = 1) beside a decoupled stiff root -1e12 1/s,
+    which raises the rounding level to eps 1e12 = 2.2e-4 1/s without moving the oscillator's roots
+    (the blocks share no entry): the search's onset is at U = 1 + 2.2e-4.
+    """
+    base, slope = np.zeros((3, 3)), np.zeros((3, 3))
+    rotate = np.array([[0.0, -1.0], [1.0, 0.0]])
+    base[:2, :2], slope[:2, :2], base[2, 2] = -np.eye(2) + 3.0 * rotate, np.eye(2), -1e12
+    matrix = ParametricMatrix((Power(0), Power(1)), np.stack([base, slope]))
+    rounding = float(matrix.rounding(1.0))
+    onset = 1.0 + rounding  # Re s = rounding there
+    point = crossing_point(matrix, onset, rounding + 3j, window=1e-6)
+    assert point is not None and abs(point.speed - 1.0) < 1e-9
+    assert crossing_point(matrix, onset + 1e-2, 1e-2 + 3j, window=1e-6) is None  # still refused far outside
+
+
 def test_real_root_through_zero_and_refusals():
     """Divergence-like: a real root U - 2 through zero at U = 2; a crossing outside the window is refused."""
     matrix = ParametricMatrix((Power(0), Power(1)), np.stack([np.diag([-2.0, -5.0]), np.diag([1.0, 1.0])]))

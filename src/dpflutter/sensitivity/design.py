@@ -45,8 +45,9 @@ class Sensitivities:
     """The design's located onsets and the derivatives of each quantity with respect to each field.
 
     values: the fields' values (SI). slopes: {path: {quantity: Slope}} in m/s (Hz) per unit of
-    the field. Speeds are the located onsets' (Re s = 0 to rounding, within the speed tolerance
-    of the search's); ``result`` is the search itself.
+    the field. Speeds are the located onsets' (Re s = 0 to rounding; within the speed tolerance
+    of the search's, plus rounding / |d Re s/dU|, since the search's onset is where Re s exceeds
+    the rounding level); ``result`` is the search itself.
     """
 
     result: FlutterResult

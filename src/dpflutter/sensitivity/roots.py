@@ -98,8 +98,11 @@ def crossing_point(
     """Newton's method on Re s(U) = 0 from ``speed`` (m/s) for the root nearest ``guess`` there.
 
     window: the crossing must lie within this distance (m/s) of ``speed`` (the bracket it was
-    refined in); None when it does not, when Re s does not change with U (a tangency), or when
-    inverse iteration cannot follow the root. precision (m/s, default ``window``): a step at most
+    refined in), plus rounding / |d Re s/dU|: a search's onset is where Re s exceeds the rounding
+    level of the eigenvalues (:func:`dpflutter.solve.critical.relative_growth`), that far above
+    Re s = 0 (7e-6 m/s on a full-order Goland variant, seven times a 1e-6 m/s tolerance); None
+    when it does not, when Re s does not change with U (a tangency), or when inverse iteration
+    cannot follow the root. precision (m/s, default ``window``): a step at most
     this long is the last. Newton's method converges quadratically, so one step from a bracket
     refined to the tolerance leaves an error ~ step^2 |Re s''| / |Re s'| (2e-11 and 1e-8 m/s for
     the P2006T's flutter and divergence at the default 0.01 m/s); the root, its vectors and its
@@ -122,8 +125,8 @@ def crossing_point(
         step = -root.value.real / slope.real
         if last:  # one more (free) Newton step for the speed: its error squares again
             return CrossingPoint(u + step, root, slope)
-        if abs(u + step - speed) > window:
-            return None
+        if abs(u + step - speed) > window + rounding / abs(slope.real):
+            return None  # beyond the bracket, widened by where the search puts an onset (below)
         last = abs(step) <= precision or abs(root.value.real) <= rounding
         u, guess, start = u + step, root.value + slope * step, root.right
     return None

@@ -1,0 +1,123 @@
+"""Design sensitivities against central differences of the whole analysis, on random model variants.
+
+    PYTHONPATH=src python benchmarks/sensitivities_vs_differences.py --seed 1 --count 60 --out sens_vs_fd/
+
+Issue 11's acceptance checks the bundled P2006T's derivatives (tests/sensitivity/test_design.py);
+this draws the random variants of ``benchmarks/fast_vs_full.py`` (P2006T, Goland and HALE wings,
+stiffnesses and masses 0.3-3 x, 0-6 propellers, ...) and, for ``--fields`` fields drawn among
+each variant's continuous fields, compares :func:`dpflutter.sensitivities` with central
+differences of :func:`dpflutter.critical_speeds`, both with a speed tolerance of TIGHT m/s. The
+differences take the search of design studies, 3-10 x faster than the full sweep here and equal
+to it within the tolerance on thousands of such variants (``benchmarks/fast_vs_full.py``); each
+perturbed model chooses its own basis, as a user's runs would.
+
+A derivative agrees when |analytic - numeric| <= 1 % |numeric| + TIGHT / (2 h) (issue 11's 1 %,
+plus the differences' own resolution: the tolerance over the step). Where the forward and
+backward differences disagree by more than KINK_SHARE, the speed has a kink or a switch of the
+critical root within the step: the analytic one-sided derivatives (if reported) are compared with
+the one-sided differences instead, and a derivative reported as None there counts as agreement.
+Every disagreement is written to ``--out`` (the model and both answers). Variant ``i`` of seed
+``s`` is drawn from ``numpy.random.default_rng([s, i])``. Not a unit test: docs/optimization.md
+gives the figures of the runs behind it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+import dpflutter
+from dpflutter.errors import StudyError
+from dpflutter.studies.paths import continuous_fields, with_values
+from fast_vs_full import BASES, EXAMPLES, variant
+
+#: Speed tolerance of both sides (m/s): with a relative step of STEP the differences resolve
+#: TIGHT / (2 STEP p) per unit of the field, below 1e-4 of the derivative for speeds above 1 m/s.
+TIGHT = 1e-6
+#: Relative step of the central differences (of max(|p|, 1), as dpflutter.sensitivity.fields):
+#: 0.1 %, small enough that curvature moves a central difference by far less than 1 %, large
+#: enough to stay above the tolerance's resolution.
+STEP = 1e-3
+#: Forward and backward differences that differ by more than this share of the larger one show a
+#: kink (or a switch of the critical root) within the step: a smooth speed differs by the step
+#: times its curvature, about 1e-3 here.
+KINK_SHARE = 0.05
+QUANTITIES = ("flutter_speed", "divergence_speed")
+
+
+def compare(model: dpflutter.Model, path: str) -> list[dict]:
+    """One row per quantity of ``path``: analytic and numeric derivatives and the verdict."""
+    data = model.model_dump(mode="json")
+    analytic = dpflutter.sensitivities(model, [path])
+    value = analytic.values[path]
+    h = STEP * max(abs(value), 1.0)
+    try:
+        up, down = (dpflutter.critical_speeds(with_values(data, {path: value + s})) for s in (h, -h))
+    except StudyError:
+        return [{"path": path, "quantity": q, "verdict": "at a bound"} for q in QUANTITIES]
+    middle = dpflutter.critical_speeds(model)  # the same definition of an onset as up and down
+    rows = []
+    for q in QUANTITIES:
+        here, a, b = middle[q], up[q], down[q]
+        slope = analytic.slope(path, q)
+        row = {"path": path, "quantity": q, "value": value, "speed": here, "located": analytic.quantity(q), "analytic": slope.value,
+               "increase": slope.increase, "decrease": slope.decrease}
+        if here is None and a is None and b is None and analytic.quantity(q) is None:
+            rows.append(row | {"verdict": "no such onset"})
+            continue
+        if here is None or a is None or b is None or analytic.quantity(q) is None:
+            rows.append(row | {"verdict": "onset on one side only"})
+            continue
+        forward, backward, central = (a - here) / h, (here - b) / h, (a - b) / (2 * h)
+        row |= {"numeric": central, "forward": forward, "backward": backward}
+        resolution = TIGHT / (2 * h)
+        close = lambda x, y: x is not None and abs(x - y) <= 0.01 * abs(y) + 2 * resolution  # noqa: E731
+        if abs(forward - backward) > KINK_SHARE * max(abs(forward), abs(backward)) + 4 * resolution:
+            ok = slope.value is None and close(slope.increase, forward) and close(slope.decrease, backward)
+            row["verdict"] = "kink: one-sided agree" if ok else "kink: DISAGREE"
+        else:
+            row["verdict"] = "agree" if close(slope.value, central) else "DISAGREE"
+        rows.append(row)
+    return rows
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--count", type=int, default=40, help="variants drawn (refused ones included)")
+    parser.add_argument("--fields", type=int, default=3, help="fields drawn per variant")
+    parser.add_argument("--out", type=Path, default=Path("sens_vs_fd"))
+    args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
+    bases = {name: dpflutter.load_model(EXAMPLES / f"{name}.yaml").model_dump(mode="json") for name in BASES}
+    template = bases["p2006t"]["propellers"][0]
+    tally: dict[str, int] = {}
+    for i in range(args.count):
+        rng = np.random.default_rng([args.seed, i])
+        name = BASES[int(rng.integers(len(BASES)))]
+        data = variant(bases[name], template, rng)
+        data["analysis"]["speed_tolerance"] = TIGHT
+        try:
+            model = dpflutter.Model.model_validate(data)
+        except ValueError:  # pydantic's ValidationError: a variant outside the schema's ranges
+            tally["refused"] = tally.get("refused", 0) + 1
+            continue
+        fields = continuous_fields(model)
+        for path in rng.choice(fields, size=min(args.fields, len(fields)), replace=False):
+            for row in compare(model, str(path)):
+                tally[row["verdict"]] = tally.get(row["verdict"], 0) + 1
+                if "DISAGREE" in row["verdict"]:
+                    tag = f"s{args.seed}_{i:05d}_{name}_{row['path']}_{row['quantity']}"
+                    (args.out / f"{tag}.yaml").write_text(yaml.safe_dump(model.model_dump(mode="json"), sort_keys=False))  # atomic-ok: a study's scratch output
+                    (args.out / f"{tag}.json").write_text(json.dumps(row, indent=1, default=float))  # atomic-ok: a study's scratch output
+                    print(f"{tag}: {row}", flush=True)
+    for verdict, count in sorted(tally.items()):
+        print(f"{verdict:<24} {count:>6}")
+
+
+if __name__ == "__main__":
+    main()
