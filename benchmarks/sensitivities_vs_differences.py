@@ -52,7 +52,10 @@ QUANTITIES = ("flutter_speed", "divergence_speed")
 def compare(model: dpflutter.Model, path: str) -> list[dict]:
     """One row per quantity of ``path``: analytic and numeric derivatives and the verdict."""
     data = model.model_dump(mode="json")
-    analytic = dpflutter.sensitivities(model, [path])
+    try:
+        analytic = dpflutter.sensitivities(model, [path])
+    except StudyError as error:  # a documented refusal, e.g. a change of the eliminated coordinates
+        return [{"path": path, "quantity": q, "verdict": "refused", "why": str(error)} for q in QUANTITIES]
     value = analytic.values[path]
     h = STEP * max(abs(value), 1.0)
     try:

@@ -152,3 +152,22 @@ def test_no_onset_and_instability_at_zero_have_no_derivative(tight_data):
     assert all(v is None for v in s.summary()["derivatives"]["wing.torsional_stiffness"].values())
     assert s.slope("wing.torsional_stiffness", "flutter_speed").reason == "no onset"
     assert np.isfinite(s.values["wing.torsional_stiffness"])
+
+
+def test_position_derivative_on_a_stiff_full_order_wing():
+    """Regression (benchmarks/sensitivities_vs_differences.py --seed 2, variant 5): a HALE variant
+    whose flutter speed moves 1.74 m/s per unit span position of its third propeller. Differencing
+    whole state matrices, A = M^-1 ..., gave 1.771 (1.8 % off): the inverse's curvature, large in
+    the stiff high modes (||A|| ~ 4e8 1/s^2), against a low root's small derivative. Differenced
+    as systems and made exact in M^-1 (SecondOrderSystem.state_derivative), the error is the
+    matrices' own curvature times the 1e-7 step. Truth: central differences of the search with a
+    1e-4 step at the model's 1e-6 m/s tolerance (resolution 5e-3 m/s per unit, 0.3 %; curvature
+    ~h^2 V''' / 6, far below it); checked to 0.5 %.
+    """
+    model = dpflutter.load_model("tests/data/sensitivity/hale_propeller_position.yaml")
+    path = "propellers[2].span_position"
+    s = dpflutter.sensitivities(model, [path])
+    data, p, h = model.model_dump(mode="json"), s.values[path], 1e-4
+    up, down = (critical_speeds(with_values(data, {path: p + d}))["flutter_speed"] for d in (h, -h))
+    numeric = (up - down) / (2 * h)
+    assert abs(s.derivative(path, "flutter_speed") - numeric) <= 5e-3 * abs(numeric), numeric

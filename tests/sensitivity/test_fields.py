@@ -28,7 +28,7 @@ def test_linear_field_difference_is_exact(example):
     reference = (plus.at(150.0) - minus.at(150.0)) / (2 * big)
     assert np.linalg.norm(slope.central(150.0) - reference) < 1e-7 * np.linalg.norm(reference)
     assert slope.step == pytest.approx(FORWARD_STEP * slope.value) and not slope.one_sided  # GJ >> 1 N m^2: relative
-    assert slope.minus is None  # smooth: one build, forward
+    assert slope.builds == 1 and slope.increase is slope.decrease is slope.rate  # smooth: one build, forward
 
 
 def test_field_at_a_bound_is_differentiated_from_inside(example):
@@ -42,7 +42,7 @@ def test_field_at_a_bound_is_differentiated_from_inside(example):
         return Problem(with_values(data, {"propellers[0].nacelle_mass": mass}))
 
     edge = matrix_slope(problem(0.0), "propellers[0].nacelle_mass")
-    assert edge.one_sided and edge.minus is None and edge.sides(150.0)[1] is None
+    assert edge.one_sided and edge.decrease is None and edge.sides(150.0)[1] is None
     def central(mass):  # D(mass): the central difference with the step of a central difference
         h = STEP
         at = [state_matrix_on_basis(problem(mass), with_values(data, {"propellers[0].nacelle_mass": mass + d})) for d in (h, -h)]
@@ -85,24 +85,26 @@ def test_continuous_fields_are_the_design(example):
 
 
 def test_smooth_fields_take_one_build_and_agree_with_central_differences(example):
-    """Away from a breakpoint a field is differenced forward (one build, ``minus`` not built). For
-    every continuous field of the example, that forward difference must agree with the central
-    one (built here on purpose) to 5e-4 of its norm: the error of a forward difference is
-    h |A''| / 2, at most 7.8e-5 of the norm measured (the rotor's c.g.; 6 x margin), and
-    a kink that :func:`breakpoints` does not know of would show here as an O(1) disagreement."""
+    """Away from a breakpoint a field is differenced forward (one build), as systems, exact in M^-1
+    (SecondOrderSystem.state_derivative). For every continuous field of the example it must agree
+    with central differences of the state matrices with a 1e-4 relative step (truncation ~1e-8 of
+    the derivative, rounding eps ||A|| / h ~ 1e-12) to 1e-4 of the norm: 2.5e-5 measured (the
+    material frame's rotation; the error is 1e-7 times the matrices' own curvature). Differences of
+    whole state matrices with the forward step itself were 2.4e-4 off for the advance ratio
+    (rounding, eps ||A|| / h), and a kink that :func:`breakpoints` does not know of would show here
+    as an O(1) disagreement."""
     problem = Problem(example)
     data = example.model_dump(mode="json")
     for path in continuous_fields(example):
         slope = matrix_slope(problem, path, data)
         if slope.one_sided:
             continue
-        assert slope.minus is None, path  # the example has no field at a breakpoint
-        h = slope.step
+        assert slope.builds == 1, path  # the example has no field at a breakpoint
+        h = 1e-4 * max(abs(slope.value), 1.0)
         plus, minus = (state_matrix_on_basis(problem, with_values(data, {path: slope.value + d})) for d in (h, -h))
         central = (plus.at(150.0) - minus.at(150.0)) / (2 * h)
         forward = slope.central(150.0)
-        scale = max(np.linalg.norm(central), 1e-300)
-        assert np.linalg.norm(forward - central) <= 5e-4 * scale + 1e-9 * np.linalg.norm(problem.matrix.at(150.0)) / h, path
+        assert np.linalg.norm(forward - central) <= 1e-4 * np.linalg.norm(central) + 1e-300, path
 
 
 def test_breakpoints_take_both_sides(example):
@@ -113,9 +115,9 @@ def test_breakpoints_take_both_sides(example):
     assert list(breakpoints(example, "flight.altitude")) == [11000.0]
     assert breakpoints(example, "wing.torsional_stiffness").size == 0
     on_end = Problem(with_values(data, {"propellers[0].span_position": 0.4}))
-    assert matrix_slope(on_end, "propellers[0].span_position").minus is not None
+    assert matrix_slope(on_end, "propellers[0].span_position").builds == 2
     high = Problem(with_values(data, {"flight.altitude": 11000.0}))
     both = matrix_slope(high, "flight.altitude")
-    assert both.minus is not None and not both.one_sided
+    assert both.builds == 2 and not both.one_sided
     plus, minus = both.sides(150.0)
     assert np.linalg.norm(plus - minus) > 1e-3 * np.linalg.norm(plus)  # the lapse rate's kink shows

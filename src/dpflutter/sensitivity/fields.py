@@ -1,29 +1,33 @@
-"""dA/dp for a model field p: differences of the assembled state matrices on one fixed basis.
+"""dA/dp for a model field p: differences of the assembled systems on one fixed basis, made exact in M^-1.
 
 A field is named by its path (:mod:`dpflutter.studies.paths`). The model is rebuilt with the
 field at p + h (and, where needed, p - h), validated again by the schema; each assembled system
 is put on the unperturbed problem's solver basis (:meth:`dpflutter.analysis.Problem.on_solver_basis`)
-and made a state matrix A_+(U), A_-(U). Then, at any speed:
+and differenced from the problem's own, matrix by matrix (M, K(U), C(U), the lag blocks): S_+ - S.
+A difference quotient dS of those is turned into dA by the derivative of the state form
+(:meth:`dpflutter.solve.parametric.SecondOrderSystem.state_derivative`), exact in the inverse
+mass: d(M^-1 X) = M^-1 (dX - dM M^-1 X). Then, at any speed:
 
-- **smooth here** (the usual case): dA/dp = (A_+ - A) / h with the smaller FORWARD_STEP, one
-  build. The error is h |A''| / 2: none where A is linear in p (EI, GJ, the lift slopes, damping
-  ratios), and for masses (through M^-1) and positions (through the shape functions) of order
-  FORWARD_STEP times the field's curvature: against the central difference, at most 7.8e-5 of
-  the norm of dA/dp over all 35 fields of the bundled example, against the 1 % of issue 11's
-  acceptance (tests/sensitivity/test_fields.py).
+- **smooth here** (the usual case): dS = (S_+ - S) / h with the smaller FORWARD_STEP, one
+  build. The error is h |S''| / 2: none where the matrices are linear in p (EI, GJ, masses, the
+  lift slopes, damping ratios), and for positions (through the shape functions) of order
+  FORWARD_STEP times the field's curvature. Differencing the state matrices A = M^-1 ... instead
+  adds the inverse's curvature, which the stiff high modes of a full-order wing make large beside
+  a low root's derivative: 1.8 % of a flutter speed's derivative, measured on a random HALE variant
+  (a propeller's span position; tests/sensitivity/test_fields.py).
 - **a kink may lie within the step** (:func:`breakpoints`: a span position at an element end,
   where the shape functions are only C0; an altitude at the tropopause, where the ISA lapse
-  rate changes): central, dA/dp = (A_+ - A_-) / (2 h), and the one-sided dA/dp|_+ = (A_+ - A) / h,
-  dA/dp|_- = (A - A_-) / h, whose disagreement shows the kink (two builds).
+  rate changes): central, dS = (S_+ - S_-) / (2 h), and the one-sided (S_+ - S) / h and
+  (S - S_-) / h, whose disagreement shows the kink (two builds).
 - **at a bound of the field's valid range** (span_position 1, a zero nacelle mass; p - h or
-  p + h fails validation, which costs no build): from the inside, (-3 A + 4 A_1 - A_2) / (2 h)
-  with A_k at p + k h (or - k h).
+  p + h fails validation, which costs no build): from the inside, (-3 S + 4 S_1 - S_2) / (2 h)
+  with S_k at p + k h (or - k h).
 
-A change of propeller fields only builds the changed propellers' parts and adds them to the
-problem's own system on that basis (:func:`dpflutter.coupling.system.propeller_change`); any
-other change is assembled whole. One build per smooth field instead of the two of a central
-difference brings N derivatives to about 1.05 + 0.08 N searches on the P2006T and 1.05 + 0.03 N
-on the six-propeller wing (benchmarks/sensitivities.py, docs/optimization.md).
+A change of propeller fields only builds the changed propellers' parts, which are the change
+itself on that basis (:func:`dpflutter.coupling.system.propeller_change`); any other change is
+assembled whole. One build per smooth field instead of the two of a central difference brings N
+derivatives to about 1.05 + 0.08 N searches on the P2006T and 1.05 + 0.03 N on the
+six-propeller wing (benchmarks/sensitivities.py, docs/optimization.md).
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ from dpflutter.coupling.system import propeller_change
 from dpflutter.errors import StudyError
 from dpflutter.model.atmosphere import TROPOPAUSE
 from dpflutter.model.schema import Model
-from dpflutter.solve.parametric import ParametricMatrix
+from dpflutter.solve.parametric import ParametricMatrix, SecondOrderSystem
 from dpflutter.studies.paths import value_of, with_values
 
 #: Relative step h / |p| of the central and one-sided-from-inside differences (h = STEP in the
@@ -61,42 +65,34 @@ FORWARD_STEP = 1e-7
 
 @dataclass(frozen=True)
 class MatrixSlope:
-    """dA/dp of one field at any speed: path, value p, step h (SI units of the field) and the
-    state matrices it is differenced from: ``plus`` and ``minus`` at p + h and p - h (None where
-    not built: only ``plus`` for a forward difference, only one side at a bound of the field's
-    range), ``further`` at p +- 2h on the one valid side at a bound."""
+    """dA/dp of one field at any speed: path, value p, step h (SI units of the field), ``rate``
+    the (central or from-the-inside) dA/dp, and the one-sided dA/dp for increasing and for
+    decreasing p (``rate`` itself where the field is smooth; None outside the valid range);
+    ``builds``: the changed models assembled for it (1 for a forward difference)."""
 
     path: str
     value: float
     step: float
-    base: ParametricMatrix
-    plus: ParametricMatrix | None
-    minus: ParametricMatrix | None
-    further: ParametricMatrix | None = None
+    rate: ParametricMatrix
+    increase: ParametricMatrix | None
+    decrease: ParametricMatrix | None
+    builds: int = 1
 
     @property
     def one_sided(self) -> bool:
         """The field sits at a bound of its valid range: derivatives from the inside only."""
-        return self.further is not None
+        return self.increase is None or self.decrease is None
 
     def at(self, speed: float) -> tuple[np.ndarray, tuple[np.ndarray | None, np.ndarray | None]]:
         """dA/dp (N, N) at ``speed`` (m/s), and the one-sided dA/dp for increasing and for
-        decreasing p (None outside the range; both the forward difference where the field is
-        smooth), from one evaluation of each state matrix."""
-        h = self.step
-        if self.one_sided:
-            near, sign = (self.plus, 1.0) if self.plus is not None else (self.minus, -1.0)
-            inside = sign * (-3 * self.base.at(speed) + 4 * near.at(speed) - self.further.at(speed)) / (2 * h)
-            return inside, ((inside, None) if self.plus is not None else (None, inside))
-        if self.minus is None:
-            forward = (self.plus.at(speed) - self.base.at(speed)) / h
-            return forward, (forward, forward)
-        base, plus, minus = self.base.at(speed), self.plus.at(speed), self.minus.at(speed)
-        return (plus - minus) / (2 * h), ((plus - base) / h, (base - minus) / h)
+        decreasing p (None outside the range; the very array of dA/dp where the field is smooth)."""
+        rate = self.rate.at(speed)
+        return rate, tuple(None if side is None else rate if side is self.rate else side.at(speed)
+                           for side in (self.increase, self.decrease))
 
     def central(self, speed: float) -> np.ndarray:
         """dA/dp (N, N) at ``speed`` (m/s) (see :meth:`at`)."""
-        return self.at(speed)[0]
+        return self.rate.at(speed)
 
     def sides(self, speed: float) -> tuple[np.ndarray | None, np.ndarray | None]:
         """One-sided dA/dp for increasing and decreasing p at ``speed`` (None outside the range)."""
@@ -144,6 +140,7 @@ def matrix_slope(problem: Problem, path: str, data: dict | None = None) -> Matri
     data = problem.model.model_dump(mode="json") if data is None else data
     value = value_of(data, path)
     h = field_step(value)
+    base = problem.solver_system
 
     def model_at(offset: float):  # the changed model, or None outside the valid range (no build)
         try:
@@ -151,8 +148,8 @@ def matrix_slope(problem: Problem, path: str, data: dict | None = None) -> Matri
         except StudyError:
             return None
 
-    def matrix_of(model) -> ParametricMatrix:
-        return state_matrix_on_basis(problem, model, path)
+    def rate(change, step: float) -> ParametricMatrix:  # dA for the system difference ``change`` over ``step``
+        return base.state_derivative(change.scaled(1.0 / step))
 
     def taken(offset: float) -> float:  # the step actually taken: p + h is rounded
         return (value + offset) - value
@@ -161,36 +158,46 @@ def matrix_slope(problem: Problem, path: str, data: dict | None = None) -> Matri
         h_f = field_step(value, FORWARD_STEP)
         ahead, behind = model_at(h_f), model_at(-h_f)  # behind: is p not at a bound? (no build)
         if ahead is not None and behind is not None:
-            return MatrixSlope(path, value, taken(h_f), problem.matrix, matrix_of(ahead), None)
+            forward = rate(system_change(problem, ahead, path), taken(h_f))
+            return MatrixSlope(path, value, taken(h_f), forward, forward, forward)
     up, down = model_at(h), model_at(-h)
     if up is not None and down is not None:
+        plus, minus = system_change(problem, up, path), system_change(problem, down, path)
         step = 0.5 * (taken(h) - taken(-h))
-        return MatrixSlope(path, value, step, problem.matrix, matrix_of(up), matrix_of(down))
+        return MatrixSlope(path, value, step, rate(plus.minus(minus), 2 * step), rate(plus, taken(h)),
+                           rate(minus, taken(-h)), builds=2)
     if up is None and down is None:
         raise StudyError(f"{path}: no valid model within {h:g} of its value {value:g} on either side; cannot differentiate")
     sign = 1.0 if up is not None else -1.0
-    near = up if up is not None else down
     further = model_at(2 * sign * h)
     if further is None:
         raise StudyError(f"{path}: the valid range around {value:g} is narrower than {2 * h:g}; cannot differentiate")
-    step = abs(taken(sign * h))
-    plus, minus = (matrix_of(near), None) if up is not None else (None, matrix_of(near))
-    return MatrixSlope(path, value, step, problem.matrix, plus, minus, matrix_of(further))
+    near = system_change(problem, up if up is not None else down, path)
+    # (-3 S + 4 S_1 - S_2) / (2 h) = (4 (S_1 - S) - (S_2 - S)) / (2 h), h signed
+    inside = rate(near.scaled(4.0).minus(system_change(problem, further, path)), 2 * taken(sign * h))
+    return MatrixSlope(path, value, abs(taken(sign * h)), inside, inside if up is not None else None,
+                       inside if up is None else None, builds=2)
 
 
-def state_matrix_on_basis(problem: Problem, model, path: str = "the change") -> ParametricMatrix:
-    """State matrix of ``model`` (same case as ``problem``) on ``problem``'s solver basis.
+def system_change(problem: Problem, model, path: str = "the change") -> SecondOrderSystem:
+    """The change of ``problem``'s solver system when its model becomes ``model`` (same case), on
+    ``problem``'s solver basis: ``model``'s system less the problem's (:meth:`SecondOrderSystem.minus`).
 
-    A change of propeller fields only is added to the problem's own system on that basis
-    (:func:`dpflutter.coupling.system.propeller_change`: the changed propellers' parts alone are
-    built); any other change is assembled whole. Raises StudyError when the change renames the
-    coordinates (another set of constrained DOFs, another mesh): then no basis is shared and no
-    difference of matrices is a derivative.
+    A change of propeller fields only is the changed propellers' parts alone
+    (:func:`dpflutter.coupling.system.propeller_change`); any other change is assembled whole.
+    Raises StudyError when the change renames the coordinates (another set of constrained DOFs,
+    another mesh): then no basis is shared and no difference of matrices is a derivative.
     """
     change = propeller_change(problem.model, model, problem.case)
     if change is not None:
-        return problem.solver_system.plus(problem.on_solver_basis(change)).state_matrix()
+        return problem.on_solver_basis(change)
     changed = Problem(model, problem.case).system
     if changed.labels != problem.system.labels:
         raise StudyError(f"{path}: changes the model's coordinates (its degrees of freedom), so it has no derivative here")
-    return problem.on_solver_basis(changed).state_matrix()
+    return problem.on_solver_basis(changed).minus(problem.solver_system)
+
+
+def state_matrix_on_basis(problem: Problem, model, path: str = "the change") -> ParametricMatrix:
+    """State matrix of ``model`` (same case as ``problem``) on ``problem``'s solver basis: the
+    problem's solver system plus :func:`system_change`."""
+    return problem.solver_system.plus(system_change(problem, model, path)).state_matrix()

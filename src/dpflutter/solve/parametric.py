@@ -233,16 +233,52 @@ class SecondOrderSystem:
                 out += float(term.coefficient(np.array([speed]))[0]) * block
         return out
 
+    def minus(self, other: "SecondOrderSystem") -> "SecondOrderSystem":
+        """A new system of the differences: this one's mass and blocks less ``other``'s (the same
+        coordinates and lag states), e.g. the change of a system when a model field changes."""
+        out = SecondOrderSystem(self.mass - other.mass, self.n_lag, self.labels,
+                                expansion=self.expansion, physical_labels=self.physical_labels)
+        for term in self.terms:
+            out.add(term.coefficient, **{name: getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+        for term in other.terms:
+            out.add(term.coefficient, **{name: -getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+        return out
+
     def state_matrix(self) -> ParametricMatrix:
         """First-order form x' = A(U) x, x = [q, q', z] (dimension 2 n + n_lag)."""
+        return ParametricMatrix(*self._state_form(np.linalg.inv(self.mass), identity=True), second_order=self.n)
+
+    def state_derivative(self, change: "SecondOrderSystem") -> ParametricMatrix:
+        """dA, the first-order change of :meth:`state_matrix` when this system's mass and blocks
+        change by those of ``change`` (dM, dK(U), ...: e.g. a difference quotient of systems).
+
+        The lag rows change as their blocks do; the acceleration rows M^-1 X (X = -K, -C, B) by
+        M^-1 (dX - dM M^-1 X), since d(M^-1) = -M^-1 dM M^-1. Exact in the inverse: differences of
+        whole state matrices instead carry the inverse's curvature, h M^-1 dM M^-1 dM M^-1 K per
+        unit, which the stiff high modes of a full-order wing (||A|| ~ 4e8 1/s^2) make large
+        beside a low root's derivative: 1.8 % of a flutter speed's derivative with a 1e-7 step
+        (a HALE variant's propeller position, benchmarks/sensitivities_vs_differences.py).
+        """
+        inv_mass = np.linalg.inv(self.mass)
+        linear = SecondOrderSystem(self.mass, self.n_lag, self.labels)
+        for term in change.terms:
+            linear.add(term.coefficient, **{name: getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+        shift = change.mass @ inv_mass  # dM M^-1
+        for term in self.terms:
+            linear.add(term.coefficient, **{
+                name: -shift @ getattr(term, name)
+                for name in ("stiffness", "damping", "lag_coupling") if getattr(term, name) is not None
+            })
+        return ParametricMatrix(*linear._state_form(inv_mass, identity=False))
+
+    def _state_form(self, inv_mass: np.ndarray, identity: bool) -> tuple[tuple[Coefficient, ...], np.ndarray]:
+        """Coefficients and matrices of the first-order form with the given M^-1 (identity: the
+        [0, I, 0] first block row, which :meth:`state_derivative` leaves out)."""
         n, m = self.n, self.n_lag
         size = 2 * n + m
-        inv_mass = np.linalg.inv(self.mass)
-        coefficients, matrices = [], []
-        identity = np.zeros((size, size))
-        identity[:n, n : 2 * n] = np.eye(n)
-        coefficients.append(Power(0))
-        matrices.append(identity)
+        coefficients, matrices = [Power(0)], [np.zeros((size, size))]
+        if identity:
+            matrices[0][:n, n : 2 * n] = np.eye(n)
         for term in self.terms:
             a = np.zeros((size, size))
             if term.stiffness is not None:
@@ -262,4 +298,4 @@ class SecondOrderSystem:
             else:
                 coefficients.append(term.coefficient)
                 matrices.append(a)
-        return ParametricMatrix(tuple(coefficients), np.stack(matrices), second_order=n)
+        return tuple(coefficients), np.stack(matrices)
