@@ -11,11 +11,15 @@ differences take the search of design studies, 3-10 x faster than the full sweep
 to it within the tolerance on thousands of such variants (``benchmarks/fast_vs_full.py``); each
 perturbed model chooses its own basis, as a user's runs would.
 
-A derivative agrees when |analytic - numeric| <= 1 % |numeric| + TIGHT / (2 h) (issue 11's 1 %,
-plus the differences' own resolution: the tolerance over the step). Where the forward and
-backward differences disagree by more than KINK_SHARE, the speed has a kink or a switch of the
-critical root within the step: the analytic one-sided derivatives (if reported) are compared with
-the one-sided differences instead, and a derivative reported as None there counts as agreement.
+A derivative agrees when |analytic - numeric| <= 1 % |numeric| + 2 TIGHT / (2 h) (issue 11's 1 %,
+plus twice the differences' own resolution, the tolerance over the step: the speeds' rounding
+noise, up to rounding / |d Re s/dU|, comes near the tolerance on stiff full-order models). Where the forward and
+backward differences disagree by more than KINK_SHARE, and about as much with the steps 2 h (a
+curvature's one-sided gap h V'' halves with the step, a kink's stays), a kink or a switch of the
+critical root lies within the step: the sensitivities must then report no derivative (a kink at
+the design) and one-sided ones that agree with the one-sided differences ("kink: one-sided
+agree"). A switch within the step but not at the design (beyond the tolerance) shows as
+"kink: DISAGREE" too: such rows are read one by one, not counted as faults unread.
 Every disagreement is written to ``--out`` (the model and both answers). Variant ``i`` of seed
 ``s`` is drawn from ``numpy.random.default_rng([s, i])``. Not a unit test: docs/optimization.md
 gives the figures of the runs behind it.
@@ -42,9 +46,9 @@ TIGHT = 1e-6
 #: 0.1 %, small enough that curvature moves a central difference by far less than 1 %, large
 #: enough to stay above the tolerance's resolution.
 STEP = 1e-3
-#: Forward and backward differences that differ by more than this share of the larger one show a
-#: kink (or a switch of the critical root) within the step: a smooth speed differs by the step
-#: times its curvature, about 1e-3 here.
+#: Forward and backward differences that differ by more than this share of the larger one, and by
+#: about as much with half the step (a smooth speed's gap h V'' halves), show a kink (or a switch of
+#: the critical root) within the step.
 KINK_SHARE = 0.05
 QUANTITIES = ("flutter_speed", "divergence_speed")
 
@@ -58,28 +62,31 @@ def compare(model: dpflutter.Model, path: str) -> list[dict]:
         return [{"path": path, "quantity": q, "verdict": "refused", "why": str(error)} for q in QUANTITIES]
     value = analytic.values[path]
     h = STEP * max(abs(value), 1.0)
-    try:
-        up, down = (dpflutter.critical_speeds(with_values(data, {path: value + s})) for s in (h, -h))
+    try:  # at +-h and +-2h: a kink's one-sided gap stays as the step halves, a curvature's halves
+        runs = {k: dpflutter.critical_speeds(with_values(data, {path: value + k * h})) for k in (-2, -1, 1, 2)}
     except StudyError:
         return [{"path": path, "quantity": q, "verdict": "at a bound"} for q in QUANTITIES]
-    middle = dpflutter.critical_speeds(model)  # the same definition of an onset as up and down
+    runs[0] = dpflutter.critical_speeds(model)  # the same definition of an onset as the others
     rows = []
     for q in QUANTITIES:
-        here, a, b = middle[q], up[q], down[q]
+        speeds = {k: r[q] for k, r in runs.items()}
         slope = analytic.slope(path, q)
-        row = {"path": path, "quantity": q, "value": value, "speed": here, "located": analytic.quantity(q), "analytic": slope.value,
-               "increase": slope.increase, "decrease": slope.decrease}
-        if here is None and a is None and b is None and analytic.quantity(q) is None:
+        row = {"path": path, "quantity": q, "value": value, "speed": speeds[0], "located": analytic.quantity(q),
+               "analytic": slope.value, "increase": slope.increase, "decrease": slope.decrease}
+        known = [v is not None for v in speeds.values()] + [analytic.quantity(q) is not None]
+        if not any(known):
             rows.append(row | {"verdict": "no such onset"})
             continue
-        if here is None or a is None or b is None or analytic.quantity(q) is None:
+        if not all(known):
             rows.append(row | {"verdict": "onset on one side only"})
             continue
-        forward, backward, central = (a - here) / h, (here - b) / h, (a - b) / (2 * h)
+        forward, backward = (speeds[1] - speeds[0]) / h, (speeds[0] - speeds[-1]) / h
+        central, gap_2h = (speeds[1] - speeds[-1]) / (2 * h), (speeds[2] - speeds[0] - speeds[0] + speeds[-2]) / (2 * h)
         row |= {"numeric": central, "forward": forward, "backward": backward}
         resolution = TIGHT / (2 * h)
         close = lambda x, y: x is not None and abs(x - y) <= 0.01 * abs(y) + 2 * resolution  # noqa: E731
-        if abs(forward - backward) > KINK_SHARE * max(abs(forward), abs(backward)) + 4 * resolution:
+        gap = forward - backward
+        if abs(gap) > KINK_SHARE * max(abs(forward), abs(backward)) + 4 * resolution and abs(gap) > 0.75 * abs(gap_2h):
             ok = slope.value is None and close(slope.increase, forward) and close(slope.decrease, backward)
             row["verdict"] = "kink: one-sided agree" if ok else "kink: DISAGREE"
         else:
