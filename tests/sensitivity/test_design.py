@@ -171,3 +171,27 @@ def test_position_derivative_on_a_stiff_full_order_wing():
     up, down = (critical_speeds(with_values(data, {path: p + d}))["flutter_speed"] for d in (h, -h))
     numeric = (up - down) / (2 * h)
     assert abs(s.derivative(path, "flutter_speed") - numeric) <= 5e-3 * abs(numeric), numeric
+
+
+def test_semi_span_of_a_wing_with_rigid_components():
+    """The HALE wing eliminates its rigid law components exactly; a change of semi-span moves the
+    constraint matrix, and the pivoted QR then kept other DOFs (a tie of equal column norms), so
+    the field was refused ("changes the model's coordinates") and ``--all`` failed on the bundled
+    example. Put in the problem's selection (coupling.system.in_selection_of), the derivative
+    exists. Truths: central differences of the search (1e-3 relative step, 1e-6 m/s tolerance:
+    resolution 3e-5 m/s per m), to 1 %; and the divergence of a uniform strip-theory wing,
+    q_D = (pi/2)^2 GJ / (e c a l^2) (Bisplinghoff, Ashley & Halfman, *Aeroelasticity*, sec. 8-2),
+    so V_D ~ 1/l: elasticity -1, to 1e-3.
+    """
+    data = dpflutter.load_model("examples/hale.yaml").model_dump(mode="json")
+    data["analysis"]["speed_tolerance"] = TIGHT
+    model = dpflutter.Model.model_validate(data)
+    path = "wing.semi_span"
+    s = dpflutter.sensitivities(model, [path])
+    assert abs(s.elasticity(path, "divergence_speed") + 1.0) < 1e-3
+    p = s.values[path]
+    h = 1e-3 * p
+    up, down = (critical_speeds(with_values(data, {path: p + d})) for d in (h, -h))
+    for key in ("flutter_speed", "divergence_speed"):
+        numeric = (up[key] - down[key]) / (2 * h)
+        assert abs(s.derivative(path, key) - numeric) <= 0.01 * abs(numeric), (key, numeric)

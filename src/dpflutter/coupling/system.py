@@ -319,6 +319,34 @@ def propeller_change(model: Model, changed: Model, case: str = "coupled") -> Sec
     return change
 
 
+def in_selection_of(system: SecondOrderSystem, model: Model, reference: Model, case: str = "coupled") -> SecondOrderSystem | None:
+    """``system`` = ``build_system(model, case)`` in the coordinates that ``build_system(reference,
+    case)`` keeps: its wing's rigid components eliminated with ``reference``'s choice of kept DOFs
+    and equations (:meth:`dpflutter.solve.constraints.ConstraintBasis.reselected`), so that the
+    two systems can be differenced. ``system`` itself where the choices agree; None where the two
+    have no common coordinates (another mesh or set of nodal DOFs, another rank of the constraints).
+
+    The same null spaces, another basis of each: the eigenvalues do not change. A field that moves
+    the constraint matrix (the semi-span, the material frame) changes only their pivoted choice of
+    coordinates, at ties of the QR: without this no difference of the matrices is a derivative.
+    """
+    if case == "propellers-only":  # no wing coordinates
+        return system
+    new, old = (wing_structure(m.wing) for m in (model, reference))
+    if new.labels != old.labels or (new.constraint is None) != (old.constraint is None):
+        return None
+    if new.constraint is None or new.constraint.same_selection(old.constraint):
+        return system
+    try:
+        u, t = new.constraint.reselected(old.constraint)
+    except np.linalg.LinAlgError:
+        return None
+    n_wing, extra = t.shape[0], system.n - t.shape[0]
+    left, right = (np.block([[b, np.zeros((n_wing, extra))], [np.zeros((extra, n_wing)), np.eye(extra)]]) for b in (u, t))
+    labels = [old.labels[i] for i in old.constraint.kept] + system.labels[n_wing:]
+    return project(system, left, right, labels)
+
+
 def constrain_wing(system: SecondOrderSystem, structure: WingStructure, n_wing: int) -> SecondOrderSystem:
     """Eliminate the wing's rigid law components exactly: the wing block of q becomes the kept DOFs r.
 

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dpflutter.analysis.problem import Problem
-from dpflutter.coupling.system import propeller_change
+from dpflutter.coupling.system import in_selection_of, propeller_change
 from dpflutter.errors import StudyError
 from dpflutter.model.atmosphere import TROPOPAUSE
 from dpflutter.model.schema import Model
@@ -184,15 +184,16 @@ def system_change(problem: Problem, model, path: str = "the change") -> SecondOr
     ``problem``'s solver basis: ``model``'s system less the problem's (:meth:`SecondOrderSystem.minus`).
 
     A change of propeller fields only is the changed propellers' parts alone
-    (:func:`dpflutter.coupling.system.propeller_change`); any other change is assembled whole.
-    Raises StudyError when the change renames the coordinates (another set of constrained DOFs,
-    another mesh): then no basis is shared and no difference of matrices is a derivative.
+    (:func:`dpflutter.coupling.system.propeller_change`); any other change is assembled whole and
+    put in the problem's choice of kept coordinates (:func:`dpflutter.coupling.system.in_selection_of`).
+    Raises StudyError when no coordinates are shared (another mesh, another rank of the
+    constraints): then no difference of matrices is a derivative.
     """
     change = propeller_change(problem.model, model, problem.case)
     if change is not None:
         return problem.on_solver_basis(change)
-    changed = Problem(model, problem.case).system
-    if changed.labels != problem.system.labels:
+    changed = in_selection_of(Problem(model, problem.case).system, model, problem.model, problem.case)
+    if changed is None or changed.labels != problem.system.labels:
         raise StudyError(f"{path}: changes the model's coordinates (its degrees of freedom), so it has no derivative here")
     return problem.on_solver_basis(changed).minus(problem.solver_system)
 
