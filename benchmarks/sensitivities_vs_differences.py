@@ -18,7 +18,9 @@ backward differences disagree by more than KINK_SHARE, and about as much with th
 curvature's one-sided gap h V'' halves with the step, a kink's stays), a kink or a switch of the
 critical root lies within the step: the sensitivities must then report no derivative (a kink at
 the design) and one-sided ones that agree with the one-sided differences ("kink: one-sided
-agree"). A switch within the step but not at the design (beyond the tolerance) shows as
+agree"). Where the central differences with h and 2 h disagree by more than 1 %, the speed is
+too curved for the step (a root near where its pair meets the real axis) and a step h / 10 decides
+("agree (small step)"). A switch within the step but not at the design (beyond the tolerance) shows as
 "kink: DISAGREE" too: such rows are read one by one, not counted as faults unread.
 Every disagreement is written to ``--out`` (the model and both answers). Variant ``i`` of seed
 ``s`` is drawn from ``numpy.random.default_rng([s, i])``. Not a unit test: docs/optimization.md
@@ -82,13 +84,24 @@ def compare(model: dpflutter.Model, path: str) -> list[dict]:
             continue
         forward, backward = (speeds[1] - speeds[0]) / h, (speeds[0] - speeds[-1]) / h
         central, gap_2h = (speeds[1] - speeds[-1]) / (2 * h), (speeds[2] - speeds[0] - speeds[0] + speeds[-2]) / (2 * h)
-        row |= {"numeric": central, "forward": forward, "backward": backward}
+        central_2h = (speeds[2] - speeds[-2]) / (4 * h)
+        row |= {"numeric": central, "forward": forward, "backward": backward, "numeric_2h": central_2h}
         resolution = TIGHT / (2 * h)
-        close = lambda x, y: x is not None and abs(x - y) <= 0.01 * abs(y) + 2 * resolution  # noqa: E731
+        close = lambda x, y, r=resolution: x is not None and abs(x - y) <= 0.01 * abs(y) + 2 * r  # noqa: E731
         gap = forward - backward
         if abs(gap) > KINK_SHARE * max(abs(forward), abs(backward)) + 4 * resolution and abs(gap) > 0.75 * abs(gap_2h):
             ok = slope.value is None and close(slope.increase, forward) and close(slope.decrease, backward)
             row["verdict"] = "kink: one-sided agree" if ok else "kink: DISAGREE"
+        elif not close(central_2h, central):
+            # the differences have not converged with the step (a speed strongly curved here, e.g. a
+            # root near where its pair meets the real axis): a step ten times smaller decides
+            small = [dpflutter.critical_speeds(with_values(data, {path: value + k * h / 10}))[q] for k in (1, -1)]
+            if None in small:
+                row["verdict"] = "onset on one side only"
+            else:
+                row["numeric_small_step"] = (small[0] - small[1]) / (h / 5)
+                fine = close(slope.value, row["numeric_small_step"], 10 * resolution)
+                row["verdict"] = "agree (small step)" if fine else "DISAGREE (small step)"
         else:
             row["verdict"] = "agree" if close(slope.value, central) else "DISAGREE"
         rows.append(row)
