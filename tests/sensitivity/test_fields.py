@@ -121,3 +121,25 @@ def test_breakpoints_take_both_sides(example):
     assert both.builds == 2 and not both.one_sided
     plus, minus = both.sides(150.0)
     assert np.linalg.norm(plus - minus) > 1e-3 * np.linalg.norm(plus)  # the lapse rate's kink shows
+
+
+def test_fixed_basis_keeps_the_coordinates_when_the_constraint_choice_changes():
+    """Problem.on_basis_of (the OpenMDAO component's fixed basis) projects a changed design on the
+    initial design's in-vacuo modes, whose rows are the initial design's kept DOFs. A 1e-4 change of
+    the HALE wing's semi-span flips the pivoted QR's choice of kept DOFs (a tie), and the design was
+    projected with its rows mismatched: its roots jumped by 0.4-0.6 % (4.663 -> 4.681 and 37.87 ->
+    37.63 rad/s at 20 m/s). In the initial design's choice (coupling.system.in_selection_of) they
+    move smoothly, by the change's order (1e-4): checked to 5e-4."""
+    from dpflutter.coupling.system import wing_structure
+
+    data = dpflutter.load_model("examples/hale.yaml").model_dump(mode="json")
+    data["analysis"]["reduced_modes"] = 12
+    base = dpflutter.Model.model_validate(data)
+    changed = with_values(data, {"wing.semi_span": data["wing"]["semi_span"] * (1 + 1e-4)})
+    assert not wing_structure(changed.wing).constraint.same_selection(wing_structure(base.wing).constraint)
+    initial = Problem(base)
+    moved = Problem(changed).on_basis_of(initial)
+    def oscillatory(problem):
+        roots = np.linalg.eigvals(problem.matrix.at(20.0))
+        return np.sort(roots[roots.imag > 1.0].imag)[:6]
+    np.testing.assert_allclose(oscillatory(moved), oscillatory(initial), rtol=5e-4)

@@ -8,7 +8,7 @@ from functools import cached_property
 import numpy as np
 
 from dpflutter.coupling.participation import Participation, ParticipationBasis, participation, participation_basis
-from dpflutter.coupling.system import build_system
+from dpflutter.coupling.system import build_system, in_selection_of
 from dpflutter.errors import AnalysisError
 from dpflutter.model.resources import memory_problem
 from dpflutter.model.schema import Model
@@ -73,6 +73,13 @@ class Problem:
         design that moves (docs/theory.md, sec. 8); ``other`` at full order gives full order."""
         problem = Problem(self.model, self.case, other.basis_size)
         if other.basis_size is not None:
+            # the modes' rows are ``other``'s coordinates: the system must keep the same DOFs
+            # (its rigid components eliminated with ``other``'s choice: coupling.system.in_selection_of)
+            system = in_selection_of(self.system, self.model, other.model, self.case)
+            if system is None or system.labels != other.system.labels:
+                raise AnalysisError("the design has other coordinates than the one whose basis it keeps "
+                                    "(another mesh, or another rank of the rigid-component constraints)")
+            problem.__dict__["system"] = system
             problem.__dict__["vacuum_modes"] = other.vacuum_modes  # as reduced() shares its cache
         return problem
 
