@@ -127,13 +127,13 @@ def main() -> None:
         try:
             model = dpflutter.Model.model_validate(data)
         except ValueError:  # pydantic's ValidationError: a variant outside the schema's ranges
-            tally["refused"] = tally.get("refused", 0) + 1
+            tally["variant outside the schema"] = tally.get("variant outside the schema", 0) + 1
             continue
         fields = continuous_fields(model)
         for path in rng.choice(fields, size=min(args.fields, len(fields)), replace=False):
             for row in compare(model, str(path)):
                 tally[row["verdict"]] = tally.get(row["verdict"], 0) + 1
-                if "DISAGREE" in row["verdict"]:
+                if "DISAGREE" in row["verdict"] or row["verdict"] == "refused":
                     tag = f"s{args.seed}_{i:05d}_{name}_{row['path']}_{row['quantity']}"
                     (args.out / f"{tag}.yaml").write_text(yaml.safe_dump(model.model_dump(mode="json"), sort_keys=False))  # atomic-ok: a study's scratch output
                     (args.out / f"{tag}.json").write_text(json.dumps(row, indent=1, default=float))  # atomic-ok: a study's scratch output
