@@ -102,6 +102,17 @@ def _propellers(p0: dict, rng: np.random.Generator) -> list[dict]:
     return out
 
 
+def variants(seed: int, count: int):
+    """(i, base name, variant data, its generator) for the variants 0..count-1 of ``seed``: variant
+    i is drawn from ``numpy.random.default_rng([seed, i])``, which the caller may draw on from."""
+    bases = {name: dpflutter.load_model(EXAMPLES / f"{name}.yaml").model_dump(mode="json") for name in BASES}
+    template = bases["p2006t"]["propellers"][0]
+    for i in range(count):
+        rng = np.random.default_rng([seed, i])
+        name = BASES[int(rng.integers(len(BASES)))]
+        yield i, name, variant(bases[name], template, rng), rng
+
+
 def differences(fast: dict, full: dict, tolerance: float) -> list[str]:
     """What differs between two answers (:data:`KEYS`), speeds in m/s."""
     out = ["critical_type"] if fast["critical_type"] != full["critical_type"] else []
@@ -121,14 +132,10 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("fast_vs_full"))
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
-    bases = {name: dpflutter.load_model(EXAMPLES / f"{name}.yaml").model_dump(mode="json") for name in BASES}
-    template = bases["p2006t"]["propellers"][0]
     tally = {name: {"compared": 0, "refused": 0, "disagree": 0} for name in BASES}
-    for i in range(args.count):
-        rng = np.random.default_rng([args.seed, i])
-        name = BASES[int(rng.integers(len(BASES)))]
+    for i, name, data, _ in variants(args.seed, args.count):
         try:
-            model = dpflutter.Model.model_validate(variant(bases[name], template, rng))
+            model = dpflutter.Model.model_validate(data)
         except ValueError:  # pydantic's ValidationError: a variant outside the schema's ranges
             tally[name]["refused"] += 1
             continue

@@ -33,13 +33,12 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
 import yaml
 
 import dpflutter
 from dpflutter.errors import StudyError
 from dpflutter.studies.paths import continuous_fields, with_values
-from fast_vs_full import BASES, EXAMPLES, variant
+from fast_vs_full import variants
 
 #: Speed tolerance of both sides (m/s): with a relative step of STEP the differences resolve
 #: TIGHT / (2 STEP p) per unit of the field, below 1e-4 of the derivative for speeds above 1 m/s.
@@ -116,13 +115,8 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("sens_vs_fd"))
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
-    bases = {name: dpflutter.load_model(EXAMPLES / f"{name}.yaml").model_dump(mode="json") for name in BASES}
-    template = bases["p2006t"]["propellers"][0]
     tally: dict[str, int] = {}
-    for i in range(args.count):
-        rng = np.random.default_rng([args.seed, i])
-        name = BASES[int(rng.integers(len(BASES)))]
-        data = variant(bases[name], template, rng)
+    for i, name, data, rng in variants(args.seed, args.count):
         data["analysis"]["speed_tolerance"] = TIGHT
         try:
             model = dpflutter.Model.model_validate(data)
