@@ -21,7 +21,8 @@ the design) and one-sided ones that agree with the one-sided differences ("kink:
 agree"). Where the central differences with h and 2 h disagree by more than 1 %, the speed is
 too curved for the step (a root near where its pair meets the real axis) and a step h / 10 decides
 ("agree (small step)"). A switch within the step but not at the design (beyond the tolerance) shows as
-"kink: DISAGREE" too: such rows are read one by one, not counted as faults unread.
+"kink: DISAGREE" too: such rows are read one by one, not counted as faults unread. A field at
+a bound of its range (a zero damping ratio) is compared from its valid side (:func:`at_a_bound`).
 Every disagreement is written to ``--out`` (the model and both answers). Variant ``i`` of seed
 ``s`` is drawn from ``numpy.random.default_rng([s, i])``. Not a unit test: docs/optimization.md
 gives the figures of the runs behind it.
@@ -66,7 +67,7 @@ def compare(model: dpflutter.Model, path: str) -> list[dict]:
     try:  # at +-h and +-2h: a kink's one-sided gap stays as the step halves, a curvature's halves
         runs = {k: dpflutter.critical_speeds(with_values(data, {path: value + k * h})) for k in (-2, -1, 1, 2)}
     except StudyError:
-        return [{"path": path, "quantity": q, "verdict": "at a bound"} for q in QUANTITIES]
+        return at_a_bound(model, path, analytic, h)
     runs[0] = dpflutter.critical_speeds(model)  # the same definition of an onset as the others
     rows = []
     for q in QUANTITIES:
@@ -104,6 +105,34 @@ def compare(model: dpflutter.Model, path: str) -> list[dict]:
         else:
             row["verdict"] = "agree" if close(slope.value, central) else "DISAGREE"
         rows.append(row)
+    return rows
+
+
+def at_a_bound(model: dpflutter.Model, path: str, analytic, h: float) -> list[dict]:
+    """Rows for a field at a bound of its valid range (one side refused by the schema): the
+    one-sided second-order difference (-3 V(p) + 4 V(p + h) - V(p + 2 h)) / (2 h) from the valid
+    side against the sensitivities' derivative from the inside."""
+    data, value = model.model_dump(mode="json"), analytic.values[path]
+    for sign in (1.0, -1.0):
+        try:
+            runs = [dpflutter.critical_speeds(with_values(data, {path: value + sign * k * h})) for k in (1, 2)]
+            break
+        except StudyError:
+            continue
+    else:
+        return [{"path": path, "quantity": q, "verdict": "at a bound: no valid side"} for q in QUANTITIES]
+    here = dpflutter.critical_speeds(model)
+    rows = []
+    for q in QUANTITIES:
+        speeds, slope = [here[q]] + [r[q] for r in runs], analytic.slope(path, q)
+        inside = slope.increase if sign > 0 else slope.decrease
+        row = {"path": path, "quantity": q, "value": value, "analytic": inside, "side": sign}
+        if None in speeds or inside is None:
+            rows.append(row | {"verdict": "at a bound: no onset" if all(v is None for v in speeds) else "onset on one side only"})
+            continue
+        row["numeric"] = sign * (-3 * speeds[0] + 4 * speeds[1] - speeds[2]) / (2 * h)
+        agree = abs(inside - row["numeric"]) <= 0.01 * abs(row["numeric"]) + 2 * TIGHT / h
+        rows.append(row | {"verdict": "at a bound: agree" if agree else "at a bound: DISAGREE"})
     return rows
 
 
