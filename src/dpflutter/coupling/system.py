@@ -341,10 +341,9 @@ def in_selection_of(system: SecondOrderSystem, model: Model, reference: Model, c
         u, t = new.constraint.reselected(old.constraint)
     except np.linalg.LinAlgError:
         return None
-    n_wing, extra = t.shape[0], system.n - t.shape[0]
-    left, right = (np.block([[b, np.zeros((n_wing, extra))], [np.zeros((extra, n_wing)), np.eye(extra)]]) for b in (u, t))
+    n_wing = t.shape[0]
     labels = [old.labels[i] for i in old.constraint.kept] + system.labels[n_wing:]
-    return project(system, left, right, labels)
+    return project(system, _with_propellers(u, system.n - n_wing), _with_propellers(t, system.n - n_wing), labels)
 
 
 def constrain_wing(system: SecondOrderSystem, structure: WingStructure, n_wing: int) -> SecondOrderSystem:
@@ -356,7 +355,15 @@ def constrain_wing(system: SecondOrderSystem, structure: WingStructure, n_wing: 
     """
     basis = structure.constraint
     extra = system.n - n_wing
-    left, right = (np.block([[b, np.zeros((n_wing, extra))], [np.zeros((extra, b.shape[1])), np.eye(extra)]])
-                   for b in (basis.left, basis.right))
     labels = [system.labels[i] for i in basis.kept] + system.labels[n_wing:]
-    return project(system, left, right, labels)
+    return project(system, _with_propellers(basis.left, extra), _with_propellers(basis.right, extra), labels)
+
+
+def _with_propellers(wing: np.ndarray, extra: int) -> np.ndarray:
+    """[[wing, 0], [0, I]]: a map of the wing's coordinates extended by the identity on the ``extra``
+    propeller coordinates after them."""
+    rows, columns = wing.shape
+    out = np.zeros((rows + extra, columns + extra))
+    out[:rows, :columns] = wing
+    out[rows:, columns:] = np.eye(extra)
+    return out
