@@ -4,16 +4,10 @@ from __future__ import annotations
 
 import functools
 
+from dpflutter.solve.threads import blas_controller
+
 #: Below this state dimension one BLAS thread is faster than several (docs/performance.md).
 SINGLE_THREAD_SIZE = 400
-
-
-@functools.lru_cache(maxsize=1)
-def blas_controller():
-    """The process's threadpool controller, found once (finding the libraries costs ~1 ms)."""
-    from threadpoolctl import ThreadpoolController
-
-    return ThreadpoolController()
 
 
 def small_problem_threads(function):

@@ -24,6 +24,7 @@ from dpflutter.errors import AnalysisError
 from dpflutter.model.schema import CASES, Model, Propeller, Wing, case_problem
 from dpflutter.solve.parametric import Power, SecondOrderSystem
 from dpflutter.solve.reduction import project
+from dpflutter.solve.threads import single_threaded
 from dpflutter.structure.assembly import WingStructure, clear_stiffness_cache
 from dpflutter.structure.damping import modal_damping
 from dpflutter.structure.mesh import DOFS_PER_NODE
@@ -230,6 +231,7 @@ def add_structural_damping(system: SecondOrderSystem, wing: Wing, constrained: b
     system.add(Power(0), damping=c)
 
 
+@single_threaded
 def build_system(
     model: Model, case: str = "coupled", density: float | None = None, constrain: bool = True
 ) -> SecondOrderSystem:
@@ -238,6 +240,8 @@ def build_system(
     density: kg/m^3, overrides the model's (0 gives the system in vacuo). constrain: eliminate
     the rigid law components (the default); False keeps the nodal DOFs with the flexible law
     only (for checks of the physical matrices, e.g. that the mass matrix is symmetric).
+    Assembled with one BLAS thread, so that a model gives the same bits wherever it is built
+    (:mod:`dpflutter.solve.threads`; a 60-element wing takes 0.15 s instead of 0.10 s).
     """
     structure, flexible, propellers, labels = _coordinates(model, case)
     rho = air_density(model) if density is None else density
@@ -294,6 +298,7 @@ def placed_propeller(
     return part, np.concatenate([moved, [n_wing + 2 * i, n_wing + 2 * i + 1]])
 
 
+@single_threaded
 def propeller_change(model: Model, changed: Model, case: str = "coupled") -> SecondOrderSystem | None:
     """``build_system(changed, case) - build_system(model, case)`` (no lag states, in the coordinates
     of ``build_system(model, case)``) when the two differ in propeller fields only: the same wing and
@@ -319,6 +324,7 @@ def propeller_change(model: Model, changed: Model, case: str = "coupled") -> Sec
     return change
 
 
+@single_threaded
 def in_selection_of(system: SecondOrderSystem, model: Model, reference: Model, case: str = "coupled") -> SecondOrderSystem | None:
     """``system`` = ``build_system(model, case)`` in the coordinates that ``build_system(reference,
     case)`` keeps: its wing's rigid components eliminated with ``reference``'s choice of kept DOFs
