@@ -100,6 +100,21 @@ def test_check_partials_agrees():
         assert abs(analytic - numeric) <= 1e-3 * abs(numeric) + floor, (output, name, analytic, numeric)
 
 
+def test_check_partials_agrees_for_a_field_that_moves_the_constraints():
+    """The HALE wing eliminates its rigid law components; its semi-span moves the constraint
+    matrix, and the pivoted QR's choice of kept DOFs flips with the smallest change (a tie). The
+    component keeps the initial design's basis and, since this test was written, its choice of
+    coordinates (Problem.coordinates_of): before, every design's own choice was projected on the
+    initial modes with mismatched rows, and the derivative was refused ("changes the model's
+    coordinates"). OpenMDAO's central differences (relative step 1e-4) to 1e-4: measured 6e-8."""
+    model = dpflutter.load_model("examples/hale.yaml")
+    prob = problem(["wing.semi_span"], model)
+    data = prob.check_partials(method="fd", form="central", step=1e-4, step_calc="rel_avg", out_stream=None)
+    for (output, name), entry in data["flutter"].items():
+        analytic, numeric = entry["J_fwd"][0, 0], entry["J_fd"][0, 0]
+        assert abs(analytic - numeric) <= 1e-4 * abs(numeric), (output, name, analytic, numeric)
+
+
 def test_damping_constraint_sees_flutter_below_the_required_speed():
     """KS > 0 exactly when some root grows below the required speed: with mounts softened to 5 Hz
     the whirl flutter of the six-propeller layout falls to 74 m/s (< 140): KS > 0; stiff mounts

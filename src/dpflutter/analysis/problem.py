@@ -50,6 +50,9 @@ class Problem:
     #: spectra of :attr:`matrix` a fast search solved, by speed (m/s): a full sweep of this problem
     #: takes them (and empties this) instead of solving those speeds again (:func:`dpflutter.analysis.solve`)
     solved_spectra: dict = field(default_factory=dict, repr=False, compare=False)
+    #: the model whose choice of kept coordinates the system takes (a wing with rigid components:
+    #: :func:`dpflutter.coupling.system.in_selection_of`); None: this model's own
+    coordinates_of: Model | None = field(default=None, repr=False, compare=False)
 
     def reduced(self, modes: int | None) -> "Problem":
         """The same problem on a basis of ``modes`` in-vacuo modes (None: full order), sharing the
@@ -61,7 +64,7 @@ class Problem:
                 modes += 1
             if modes == freqs.size:
                 modes = None
-        other = Problem(self.model, self.case, modes)
+        other = Problem(self.model, self.case, modes, coordinates_of=self.coordinates_of)
         for name in ("system", "full_matrix", "vacuum_modes", "basis"):
             if name in self.__dict__:
                 other.__dict__[name] = self.__dict__[name]
@@ -71,15 +74,12 @@ class Problem:
         """This problem's model on ``other``'s reduced basis: its size and its in-vacuo modes, not
         the ones of this model (which a change of the model would change). A fixed basis for a
         design that moves (docs/theory.md, sec. 8); ``other`` at full order gives full order."""
-        problem = Problem(self.model, self.case, other.basis_size)
+        problem = Problem(self.model, self.case, other.basis_size,
+                          coordinates_of=other.model if other.coordinates_of is None else other.coordinates_of)
         if other.basis_size is not None:
-            # the modes' rows are ``other``'s coordinates: the system must keep the same DOFs
-            # (its rigid components eliminated with ``other``'s choice: coupling.system.in_selection_of)
-            system = in_selection_of(self.system, self.model, other.model, self.case)
-            if system is None or system.labels != other.system.labels:
+            if problem.system.labels != other.system.labels:  # the modes' rows are other's coordinates
                 raise AnalysisError("the design has other coordinates than the one whose basis it keeps "
                                     "(another mesh, or another rank of the rigid-component constraints)")
-            problem.__dict__["system"] = system
             problem.__dict__["vacuum_modes"] = other.vacuum_modes  # as reduced() shares its cache
         return problem
 
@@ -96,8 +96,16 @@ class Problem:
 
     @cached_property
     def system(self) -> SecondOrderSystem:
-        """The assembled system (rigid law components eliminated), full order."""
-        return build_system(self.model, self.case)
+        """The assembled system (rigid law components eliminated, in the coordinates that
+        :attr:`coordinates_of` keeps), full order."""
+        system = build_system(self.model, self.case)
+        if self.coordinates_of is None:
+            return system
+        kept = in_selection_of(system, self.model, self.coordinates_of, self.case)
+        if kept is None:
+            raise AnalysisError("the design has other coordinates than the one whose choice it keeps "
+                                "(another mesh, or another rank of the rigid-component constraints)")
+        return kept
 
     @cached_property
     def full_matrix(self) -> ParametricMatrix:
