@@ -130,10 +130,16 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--count", type=int, default=200, help="variants drawn (refused ones included)")
     parser.add_argument("--out", type=Path, default=Path("fast_vs_full"))
+    parser.add_argument("--modified-strip", action="store_true", help="every variant with wing.aerodynamic_model: modified-strip")
+    parser.add_argument("--prandtl-glauert", action="store_true", help="every variant with flight.compressibility: prandtl-glauert")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     tally = {name: {"compared": 0, "refused": 0, "disagree": 0} for name in BASES}
     for i, name, data, _ in variants(args.seed, args.count):
+        if args.modified_strip:  # after the draws: the same variants as without
+            data["wing"]["aerodynamic_model"] = "modified-strip"
+        if args.prandtl_glauert:
+            data["flight"]["compressibility"] = "prandtl-glauert"
         try:
             model = dpflutter.Model.model_validate(data)
         except ValueError:  # pydantic's ValidationError: a variant outside the schema's ranges
