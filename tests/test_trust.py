@@ -73,19 +73,24 @@ def test_the_one_element_growth_is_the_discretisation_and_its_physics_is_torsion
     # q_D = (pi / 2L)^2 GJ / (a0 c e) (Hodges & Pierce sec. 3.1), U_D = sqrt(2 q_D / rho) = 3.84 m/s,
     # and bending-torsion flutter just below it. Refined meshes converge to that and show no
     # growth at all below 1 m/s: the 1-element growth from 0+ is the non-symmetric element's
-    # (aerodynamic damping is dissipative at V -> 0), not the physics.
+    # (aerodynamic damping is dissipative at V -> 0), not the physics. (Four elements have an
+    # artefact of their own: a pair of near-coincident 11th and 12th chordwise bending modes at
+    # 21 Hz grows in vacuo, g = 9e-3, which both paths report at 0 m/s once 40 modes are tracked.)
     w = ONE_ELEMENT["wing"]
     e = (w["elastic_axis"] - w["aerodynamic_center"]) * w["chord"]
     q_d = (np.pi / (2 * w["semi_span"])) ** 2 * 1049.98 / (2 * np.pi * w["chord"] * e)
     exact = np.sqrt(2 * q_d / ONE_ELEMENT["flight"]["density"])
     one = analyze(one_element())
     assert abs(one.divergence.speed / exact - 1) < 0.03  # 1 element: 1.7 % below
-    for elements in (4, 8):
+    for elements in (8, 16):
         result = analyze(one_element(elements))
         assert abs(result.divergence.speed / exact - 1) < 3e-3, elements
         assert result.critical_type == "flutter" and 0.9 * exact < result.critical_speed < result.divergence.speed
         assert not any(c.onset and c.speed < 1.0 for c in result.crossings)
         assert not any("discretisation" in w for w in result.warnings)
+    four = analyze(one_element(4))  # the full sweep widens until nothing grows unseen, as the search does
+    assert four.critical_speed == critical_speeds(one_element(4))["critical_speed"] == 0.0
+    assert any("grows already at 0 m/s" in w for w in four.warnings) and four.basis.tracked[-1] == 40
 
 
 def test_a_growing_mode_beyond_the_tracked_ones_is_not_hidden():

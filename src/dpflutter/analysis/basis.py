@@ -82,7 +82,8 @@ def prepare(model: Model, case: str, search=None, searched: bool = False):
 
     search: the critical-speed search used to compare sizes (default :func:`dpflutter.analysis.fast.search`).
     Where the search shows a root beyond the tracked modes growing below its first onset, the
-    tracked modes are doubled and the choice made again (:func:`more_tracked`); the problem's
+    tracked modes are doubled and the choice made again (:func:`more_tracked`), and searched again
+    where the new choice needs no search of its own, until no such root is left; the problem's
     model then has the larger ``analysis.tracked_modes``, and the choice lists those used.
     """
     if search is None:
@@ -90,7 +91,7 @@ def prepare(model: Model, case: str, search=None, searched: bool = False):
     used = []
     while True:
         problem, choice, result = _choose_basis(model, case, search)
-        if result is None and searched:
+        if result is None and (searched or used):  # a widened choice is checked again, searched or not
             result = search(problem)
         used.append(model.analysis.tracked_modes)
         wider = more_tracked(problem, result)
