@@ -102,15 +102,28 @@ def _propellers(p0: dict, rng: np.random.Generator) -> list[dict]:
     return out
 
 
-def variants(seed: int, count: int):
+def variants(seed: int, count: int, modified_strip: bool = False, prandtl_glauert: bool = False):
     """(i, base name, variant data, its generator) for the variants 0..count-1 of ``seed``: variant
-    i is drawn from ``numpy.random.default_rng([seed, i])``, which the caller may draw on from."""
+    i is drawn from ``numpy.random.default_rng([seed, i])``, which the caller may draw on from.
+    modified_strip, prandtl_glauert: every variant with that option, set after the draws (the
+    same variants as without)."""
     bases = {name: dpflutter.load_model(EXAMPLES / f"{name}.yaml").model_dump(mode="json") for name in BASES}
     template = bases["p2006t"]["propellers"][0]
     for i in range(count):
         rng = np.random.default_rng([seed, i])
         name = BASES[int(rng.integers(len(BASES)))]
-        yield i, name, variant(bases[name], template, rng), rng
+        data = variant(bases[name], template, rng)
+        if modified_strip:
+            data["wing"]["aerodynamic_model"] = "modified-strip"
+        if prandtl_glauert:
+            data["flight"]["compressibility"] = "prandtl-glauert"
+        yield i, name, data, rng
+
+
+def add_option_flags(parser: argparse.ArgumentParser) -> None:
+    """The --modified-strip and --prandtl-glauert flags of :func:`variants`."""
+    parser.add_argument("--modified-strip", action="store_true", help="every variant with wing.aerodynamic_model: modified-strip")
+    parser.add_argument("--prandtl-glauert", action="store_true", help="every variant with flight.compressibility: prandtl-glauert")
 
 
 def differences(fast: dict, full: dict, tolerance: float) -> list[str]:
@@ -130,16 +143,11 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--count", type=int, default=200, help="variants drawn (refused ones included)")
     parser.add_argument("--out", type=Path, default=Path("fast_vs_full"))
-    parser.add_argument("--modified-strip", action="store_true", help="every variant with wing.aerodynamic_model: modified-strip")
-    parser.add_argument("--prandtl-glauert", action="store_true", help="every variant with flight.compressibility: prandtl-glauert")
+    add_option_flags(parser)
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     tally = {name: {"compared": 0, "refused": 0, "disagree": 0} for name in BASES}
-    for i, name, data, _ in variants(args.seed, args.count):
-        if args.modified_strip:  # after the draws: the same variants as without
-            data["wing"]["aerodynamic_model"] = "modified-strip"
-        if args.prandtl_glauert:
-            data["flight"]["compressibility"] = "prandtl-glauert"
+    for i, name, data, _ in variants(args.seed, args.count, args.modified_strip, args.prandtl_glauert):
         try:
             model = dpflutter.Model.model_validate(data)
         except ValueError:  # pydantic's ValidationError: a variant outside the schema's ranges

@@ -39,7 +39,7 @@ import yaml
 import dpflutter
 from dpflutter.errors import StudyError
 from dpflutter.studies.paths import continuous_fields, with_values
-from fast_vs_full import variants
+from fast_vs_full import add_option_flags, variants
 
 #: Speed tolerance of both sides (m/s): with a relative step of STEP the differences resolve
 #: TIGHT / (2 STEP p) per unit of the field, below 1e-4 of the derivative for speeds above 1 m/s.
@@ -142,10 +142,11 @@ def main() -> None:
     parser.add_argument("--count", type=int, default=40, help="variants drawn (refused ones included)")
     parser.add_argument("--fields", type=int, default=3, help="fields drawn per variant")
     parser.add_argument("--out", type=Path, default=Path("sens_vs_fd"))
+    add_option_flags(parser)
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     tally: dict[str, int] = {}
-    for i, name, data, rng in variants(args.seed, args.count):
+    for i, name, data, rng in variants(args.seed, args.count, args.modified_strip, args.prandtl_glauert):
         data["analysis"]["speed_tolerance"] = TIGHT
         try:
             model = dpflutter.Model.model_validate(data)
