@@ -13,7 +13,8 @@ perturbed model chooses its own basis, as a user's runs would.
 
 A derivative agrees when |analytic - numeric| <= 1 % |numeric| + 2 TIGHT / (2 h) (issue 11's 1 %,
 plus twice the differences' own resolution, the tolerance over the step: the speeds' rounding
-noise, up to rounding / |d Re s/dU|, comes near the tolerance on stiff full-order models). Where the forward and
+noise, up to rounding / |d Re s/dU|, comes near the tolerance on stiff full-order models), or
+when the two differ by less than ELASTICITY_FLOOR as elasticities (a field with no effect). Where the forward and
 backward differences disagree by more than KINK_SHARE, and about as much with the steps 2 h (a
 curvature's one-sided gap h V'' halves with the step, a kink's stays), a kink or a switch of the
 critical root lies within the step: the sensitivities must then report no derivative (a kink at
@@ -52,6 +53,11 @@ STEP = 1e-3
 #: about as much with half the step (a smooth speed's gap h V'' halves), show a kink (or a switch of
 #: the critical root) within the step.
 KINK_SHARE = 0.05
+#: Derivatives that differ by less than this as elasticities (% of the speed per % of the field,
+#: the field taken at least one SI unit) agree whatever their ratio: they move the speed by less
+#: than 1e-3 % per % of the field. A field with no effect (the HALE's vertical frame offset at 0 on
+#: its divergence) is differenced across one build, whose rounding, eps ||A|| / h, reads 2e-4 there.
+ELASTICITY_FLOOR = 1e-3
 QUANTITIES = ("flutter_speed", "divergence_speed")
 
 
@@ -87,7 +93,11 @@ def compare(model: dpflutter.Model, path: str) -> list[dict]:
         central_2h = (speeds[2] - speeds[-2]) / (4 * h)
         row |= {"numeric": central, "forward": forward, "backward": backward, "numeric_2h": central_2h}
         resolution = TIGHT / (2 * h)
-        close = lambda x, y, r=resolution: x is not None and abs(x - y) <= 0.01 * abs(y) + 2 * r  # noqa: E731
+        scale = max(abs(value), 1.0) / speeds[0]  # derivative -> elasticity
+
+        def close(x, y, r=resolution):
+            return x is not None and (abs(x - y) <= 0.01 * abs(y) + 2 * r or abs(x - y) * scale <= ELASTICITY_FLOOR)
+
         gap = forward - backward
         if abs(gap) > KINK_SHARE * max(abs(forward), abs(backward)) + 4 * resolution and abs(gap) > 0.75 * abs(gap_2h):
             ok = slope.value is None and close(slope.increase, forward) and close(slope.decrease, backward)

@@ -195,3 +195,17 @@ def test_semi_span_of_a_wing_with_rigid_components():
     for key in ("flutter_speed", "divergence_speed"):
         numeric = (up[key] - down[key]) / (2 * h)
         assert abs(s.derivative(path, key) - numeric) <= 0.01 * abs(numeric), (key, numeric)
+
+
+def test_an_onset_located_at_zero_has_no_derivative():
+    """Regression (benchmarks/sensitivities_vs_differences.py --seed 9 --modified-strip, variant 35):
+    a root of a Goland variant grows from 0 m/s. At its 1e-6 m/s tolerance the search puts the onset
+    at 1.1e-4 m/s, where Re s exceeds the rounding level, so the rule "an instability at 0 m/s has
+    no derivative" (onset speed <= tolerance) missed it and a derivative of that rounding offset
+    was reported (3e-12 against central differences' 1.3e-3 m/s per unit). Located on Re s = 0, the
+    onset is at 2e-14 m/s: no derivative, and the warning says why."""
+    model = dpflutter.load_model("tests/data/sensitivity/goland_onset_at_zero.yaml")
+    assert 0 < critical_speeds(model)["flutter_speed"] < 1e-3
+    s = dpflutter.sensitivities(model, ["wing.elastic_axis"])
+    assert s.derivative("wing.elastic_axis", "flutter_speed") is None
+    assert any("flutter at 0 m/s" in w and "no derivative" in w for w in s.warnings)

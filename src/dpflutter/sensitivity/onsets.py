@@ -112,6 +112,11 @@ def design_onsets(problem: Problem, result: FlutterResult, every: bool = False) 
                     warnings.append(f"{crossing.kind} at {crossing.speed:.2f} m/s: the crossing root could not be "
                                     "followed to Re s = 0 (a tangency or a defective root); no derivative")
                 continue
+            if point.speed <= tolerance:  # the search's onset lay above 0 m/s by its rounding offset only
+                if k == 0:
+                    warnings.append(f"{crossing.kind} at 0 m/s ({result.crossing_name(crossing)}): an instability without "
+                                    "airflow has no derivative with respect to the model's fields")
+                continue
             if any(_same_root(point, o.point) for o in onsets):
                 continue  # the search's own crossing, found again among the rising roots
             tracked = k == 0
