@@ -46,3 +46,29 @@ def test_layouts_json_and_plots(small_file, subprocess_env, tmp_path):
     assert report["engines"] == [1, 2] and len(report["critical_speed"]) == 2
     assert report["span_positions"][0] == [0.31]
     assert (tmp_path / "layouts_centred.png").exists() and (tmp_path / "layouts_centred_speeds.png").exists()
+
+
+def test_workers_start_quietly_beside_another_study(small_file, subprocess_env):
+    """Dask's scheduler starts an HTTP server even without a dashboard, by default on port 8787:
+    a second study running at the same time (another terminal, a second test suite) found it taken
+    and Dask wrote a three-line warning to stderr. The cluster now takes a free port. Stand-in for
+    the other study: a socket listening on 8787 (skipped where it is not free to take)."""
+    import socket
+
+    import pytest
+
+    other = socket.socket()
+    try:
+        other.bind(("127.0.0.1", 8787))
+    except OSError:
+        other.close()
+        pytest.skip("port 8787 is in use here already")
+    other.listen()
+    try:
+        out = run(subprocess_env, "sweep", small_file, "--param", "propellers[0].span_position", "--values", "0.1:0.9:200",
+                  "--workers", "2", "--no-progress")
+    finally:
+        other.close()
+    assert out.returncode == 0, out.stderr
+    assert "serially" not in out.stderr  # 200 points: long enough for Dask to start its workers
+    assert "already in use" not in out.stderr, out.stderr

@@ -245,8 +245,11 @@ def _client(execution: Execution):
         return
     try:
         with _interrupts_ignored():  # the worker processes inherit it: Ctrl-C stops the study, not them
+            # dashboard_address ":0": its HTTP server, which Dask starts even without a dashboard,
+            # on a free port; the default 8787 of a second study running at the same time is taken,
+            # and Dask then writes a warning to stderr
             cluster = LocalCluster(
-                n_workers=execution.workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                n_workers=execution.workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                 silence_logs=logging.ERROR, env=ONE_THREAD,
             )
     except RuntimeError as exc:  # Dask's "Nanny failed to start": a worker process died starting
