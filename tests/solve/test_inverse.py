@@ -77,13 +77,13 @@ def test_left_vector_of_a_whirl_crossing_from_the_shared_lu():
 
     import dpflutter
     from dpflutter.analysis.basis import prepare
-    from dpflutter.analysis.threads import blas_controller
+    from dpflutter.solve.threads import one_blas_thread
     from dpflutter.solve.inverse import left_eigenvector, nearest_eigenpair
     from dpflutter.studies.paths import with_values
 
     data = dpflutter.load_model("examples/p2006t.yaml").model_dump(mode="json")
     model = with_values(data, {"propellers[0].span_position": 0.10720180045011253})
-    with warnings.catch_warnings(), blas_controller().limit(limits=1, user_api="blas"):
+    with warnings.catch_warnings(), one_blas_thread():
         warnings.simplefilter("error", RuntimeWarning)
         problem, _, result = prepare(model, "coupled")  # the study's path: basis chosen, fast search
         crossing = result.flutter

@@ -14,6 +14,6 @@ from dpflutter.analysis.fast import CRITICAL_KEYS, critical_speeds, search
 from dpflutter.analysis.problem import Problem
 from dpflutter.analysis.result import FlutterResult
 from dpflutter.analysis.sweep import analyze, solve
-from dpflutter.analysis.threads import blas_controller
+from dpflutter.solve.threads import blas_controller
 
 __all__ = ["CRITICAL_KEYS", "FlutterResult", "Problem", "analyze", "blas_controller", "critical_speeds", "search", "solve"]

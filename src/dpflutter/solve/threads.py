@@ -20,12 +20,17 @@ def blas_controller():
     return ThreadpoolController()
 
 
+def one_blas_thread():
+    """A context in which BLAS runs on one thread, whatever the caller's setting (17 us to enter)."""
+    return blas_controller().limit(limits=1, user_api="blas")
+
+
 def single_threaded(function):
-    """Run ``function`` with one BLAS thread, whatever the caller's setting (17 us per call)."""
+    """Run ``function`` with one BLAS thread (:func:`one_blas_thread`)."""
 
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
-        with blas_controller().limit(limits=1, user_api="blas"):
+        with one_blas_thread():
             return function(*args, **kwargs)
 
     return wrapper

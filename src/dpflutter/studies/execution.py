@@ -78,9 +78,9 @@ def evaluate_batch(batch: Sequence[tuple[Model, str]], point: Point | None = Non
     the result, is then the same serially, on local workers and on any cluster (and one thread
     is also the faster choice for these matrix sizes, docs/performance.md).
     """
-    from dpflutter.analysis import blas_controller
+    from dpflutter.solve.threads import one_blas_thread
 
-    with blas_controller().limit(limits=1, user_api="blas"):
+    with one_blas_thread():
         return [evaluate(model, case, point) for model, case in batch]
 
 
