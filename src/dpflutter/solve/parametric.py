@@ -129,6 +129,10 @@ class SecondOrderTerm:
     lag_from_rate: np.ndarray | None = None
     lag_decay: np.ndarray | None = None
 
+    def blocks(self) -> dict[str, np.ndarray]:
+        """The matrices this term sets, by name (those that are None left out)."""
+        return {name: getattr(self, name) for name in _BLOCKS if getattr(self, name) is not None}
+
 
 #: The matrices of a :class:`SecondOrderTerm`.
 _BLOCKS = ("stiffness", "damping", "lag_coupling", "lag_from_q", "lag_from_rate", "lag_decay")
@@ -204,7 +208,7 @@ class SecondOrderSystem:
         out = SecondOrderSystem(self.mass + change.mass, self.n_lag, self.labels, vacuum_mass=vacuum,
                                 expansion=self.expansion, physical_labels=self.physical_labels)
         for term in self.terms + change.terms:
-            out.add(term.coefficient, **{name: getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+            out.add(term.coefficient, **term.blocks())
         return out
 
     def scaled(self, factor: float) -> "SecondOrderSystem":
@@ -213,7 +217,7 @@ class SecondOrderSystem:
         out = SecondOrderSystem(factor * self.mass, self.n_lag, self.labels, vacuum_mass=vacuum,
                                 expansion=self.expansion, physical_labels=self.physical_labels)
         for term in self.terms:
-            out.add(term.coefficient, **{name: factor * getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+            out.add(term.coefficient, **{name: factor * block for name, block in term.blocks().items()})
         return out
 
     def matrix(self, name: str, speed: float) -> np.ndarray:
@@ -239,9 +243,9 @@ class SecondOrderSystem:
         out = SecondOrderSystem(self.mass - other.mass, self.n_lag, self.labels,
                                 expansion=self.expansion, physical_labels=self.physical_labels)
         for term in self.terms:
-            out.add(term.coefficient, **{name: getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+            out.add(term.coefficient, **term.blocks())
         for term in other.terms:
-            out.add(term.coefficient, **{name: -getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+            out.add(term.coefficient, **{name: -block for name, block in term.blocks().items()})
         return out
 
     def state_matrix(self) -> ParametricMatrix:
@@ -262,7 +266,7 @@ class SecondOrderSystem:
         inv_mass = np.linalg.inv(self.mass)
         linear = SecondOrderSystem(self.mass, self.n_lag, self.labels)
         for term in change.terms:
-            linear.add(term.coefficient, **{name: getattr(term, name) for name in _BLOCKS if getattr(term, name) is not None})
+            linear.add(term.coefficient, **term.blocks())
         shift = change.mass @ inv_mass  # dM M^-1
         for term in self.terms:
             linear.add(term.coefficient, **{
