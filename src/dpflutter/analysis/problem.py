@@ -74,14 +74,18 @@ class Problem:
         """This problem's model on ``other``'s reduced basis: its size and its in-vacuo modes, not
         the ones of this model (which a change of the model would change). A fixed basis for a
         design that moves (docs/theory.md, sec. 8); ``other`` at full order gives full order."""
-        problem = Problem(self.model, self.case, other.basis_size,
-                          coordinates_of=other.model if other.coordinates_of is None else other.coordinates_of)
+        problem = Problem(self.model, self.case, other.basis_size, coordinates_of=other.coordinate_model)
         if other.basis_size is not None:
             if problem.system.labels != other.system.labels:  # the modes' rows are other's coordinates
                 raise AnalysisError("the design has other coordinates than the one whose basis it keeps "
                                     "(another mesh, or another rank of the rigid-component constraints)")
             problem.__dict__["vacuum_modes"] = other.vacuum_modes  # as reduced() shares its cache
         return problem
+
+    @property
+    def coordinate_model(self) -> Model:
+        """The model whose choice of kept coordinates :attr:`system` takes: :attr:`coordinates_of`, or this one."""
+        return self.model if self.coordinates_of is None else self.coordinates_of
 
     @property
     def basis_size(self) -> int | None:

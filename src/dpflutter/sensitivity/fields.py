@@ -192,8 +192,7 @@ def system_change(problem: Problem, model, path: str = "the change") -> SecondOr
     change = propeller_change(problem.model, model, problem.case)
     if change is not None:
         return problem.on_solver_basis(change)
-    reference = problem.model if problem.coordinates_of is None else problem.coordinates_of
-    changed = in_selection_of(Problem(model, problem.case).system, model, reference, problem.case)
+    changed = in_selection_of(Problem(model, problem.case).system, model, problem.coordinate_model, problem.case)
     if changed is None or changed.labels != problem.system.labels:
         raise StudyError(f"{path}: changes the model's coordinates (its degrees of freedom), so it has no derivative here")
     return problem.on_solver_basis(changed).minus(problem.solver_system)
