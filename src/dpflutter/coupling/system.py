@@ -25,9 +25,9 @@ from dpflutter.model.schema import CASES, Model, Propeller, Wing, case_problem
 from dpflutter.solve.parametric import Power, SecondOrderSystem
 from dpflutter.solve.reduction import project
 from dpflutter.solve.threads import single_threaded
-from dpflutter.structure.assembly import WingStructure, clear_stiffness_cache
+from dpflutter.structure.assembly import WingStructure, clear_stiffness_cache, free_attachment
 from dpflutter.structure.damping import modal_damping
-from dpflutter.structure.mesh import DOFS_PER_NODE
+from dpflutter.structure.mesh import DOFS_PER_NODE, BeamMesh
 
 #: Index of the plunge (uz) and pitch (ry) DOF within a node.
 UZ, RY = 2, 4
@@ -198,7 +198,7 @@ def clear_caches() -> None:
     """Empty the caches of the assembly: wing structures, their damping, propeller parts and the
     planforms' lattice solutions, assembled beam stiffnesses (a benchmark's "new design"; the
     constraint bases, which depend on the geometry alone, are kept)."""
-    for cache in (wing_structure, wing_damping, propeller_part, propeller_parts, steady_loading):
+    for cache in (wing_structure, wing_damping, pivot_attachment, propeller_part, propeller_parts, steady_loading):
         cache.cache_clear()
     clear_stiffness_cache()
 
@@ -289,13 +289,27 @@ def placed_propeller(
     """Propeller ``p``'s part (:func:`propeller_part`) as the i-th propeller, and the indices in q of
     its coordinates: the wing DOFs its pivot moves with (none on a rigid wing, not ``flexible``),
     then its theta and psi, after the wing's DOFs and the first i propellers'."""
-    structure = wing_structure(wing)
-    n_wing = structure.size if flexible else 0
-    arm = np.array([p.pivot_offset_aft, 0.0, p.pivot_offset_up])
-    attach = structure.attachment(p.span_position * wing.semi_span, arm) if flexible else np.zeros((6, 0))
-    moved = np.flatnonzero(np.any(attach != 0.0, axis=0))
-    part = propeller_part(p, attach[:, moved].tobytes(), moved.size, density)
+    if flexible:
+        structure = wing_structure(wing)
+        n_wing = structure.size
+        moved, attachment = pivot_attachment(structure.mesh, p.span_position * wing.semi_span, p.pivot_offset_aft, p.pivot_offset_up)
+    else:
+        n_wing, moved, attachment = 0, np.zeros(0, dtype=int), b""
+    part = propeller_part(p, attachment, moved.size, density)
     return part, np.concatenate([moved, [n_wing + 2 * i, n_wing + 2 * i + 1]])
+
+
+@lru_cache(maxsize=PROPELLER_CACHE)
+def pivot_attachment(mesh: BeamMesh, y: float, aft: float, up: float) -> tuple[np.ndarray, bytes]:
+    """The free wing DOFs that move a propeller pivot (indices) and the bytes of its (6, moved)
+    attachment map (:func:`~dpflutter.structure.assembly.free_attachment`): the pivot at span
+    ``y`` (m) and ``aft``, ``up`` (m) from the reference line. Cached on the mesh and the pivot
+    alone, so that a study or a derivative that changes stiffnesses, masses or another propeller
+    does not locate it again (0.1 ms a propeller). Not modified by the callers."""
+    attach = free_attachment(mesh, y, np.array([aft, 0.0, up]))
+    moved = np.flatnonzero(np.any(attach != 0.0, axis=0))
+    moved.setflags(write=False)
+    return moved, attach[:, moved].tobytes()
 
 
 @single_threaded

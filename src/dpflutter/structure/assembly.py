@@ -111,6 +111,16 @@ def point_attachment(mesh: BeamMesh, y: float, arm: np.ndarray) -> np.ndarray:
     return t
 
 
+def free_dofs(mesh: BeamMesh) -> np.ndarray:
+    """Indices of the free DOFs of ``mesh``: all but the clamped root node's."""
+    return np.arange(DOFS_PER_NODE, DOFS_PER_NODE * mesh.n_nodes)
+
+
+def free_attachment(mesh: BeamMesh, y: float, arm: np.ndarray) -> np.ndarray:
+    """:func:`point_attachment` restricted to the free DOFs (:func:`free_dofs`), (6, n)."""
+    return point_attachment(mesh, y, arm)[:, free_dofs(mesh)]
+
+
 #: The constraint bases depend on the geometry only (mesh, material frame, which law components
 #: are rigid), not on stiffness or mass values: the last CONSTRAINT_CACHE are kept, so that studies
 #: and sensitivities that change stiffnesses or masses do not rebuild them (a third of a build).
@@ -134,8 +144,8 @@ class WingStructure:
 
     @cached_property
     def free(self) -> np.ndarray:
-        """Indices of the free DOFs: all but the clamped root node."""
-        return np.arange(DOFS_PER_NODE, DOFS_PER_NODE * self.mesh.n_nodes)
+        """Indices of the free DOFs: all but the clamped root node (:func:`free_dofs`)."""
+        return free_dofs(self.mesh)
 
     @property
     def size(self) -> int:
@@ -200,8 +210,8 @@ class WingStructure:
         return natural_modes(self.own(self.stiffness), self.own(self.mass), self.labels, self.expansion, self.mass)
 
     def attachment(self, y: float, arm: np.ndarray) -> np.ndarray:
-        """:func:`point_attachment` restricted to the free DOFs, (6, n)."""
-        return point_attachment(self.mesh, y, arm)[:, self.free]
+        """:func:`free_attachment` on this wing's mesh, (6, n)."""
+        return free_attachment(self.mesh, y, arm)
 
     @cached_property
     def mass(self) -> np.ndarray:
