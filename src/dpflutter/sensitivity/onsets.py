@@ -100,11 +100,12 @@ def design_onsets(problem: Problem, result: FlutterResult, every: bool = False) 
     rising = dict(zip(suspect, rising_roots(problem, np.array([c.speed for c in suspect]), tolerance))) if suspect else {}
     for crossing in crossings:
         others = rising.get(crossing, [])
-        rounding = matrix.rounding(crossing.speed)
-        found = [(_main_guess(problem, crossing), crossing.vector)] + [
+        a = matrix.at(crossing.speed)
+        known = known_triple(a, crossing.vector, crossing.left)  # the search's vectors: no solve
+        rounding = matrix.rounding(crossing.speed) if len(others) else None
+        found = [(known.value if known is not None else _main_guess(a, crossing), crossing.vector)] + [
             (root, None) for root in others if bool(is_real(root, rounding)) == (crossing.kind == "divergence")
         ]
-        known = known_triple(matrix.at(crossing.speed), crossing.vector, crossing.left)
         for k, (guess, start) in enumerate(found):
             point = crossing_point(matrix, crossing.speed, guess, tolerance, start, first=known if k == 0 else None)
             if point is None:
@@ -157,13 +158,14 @@ def _same_root(a: CrossingPoint, b: CrossingPoint) -> bool:
     return abs(np.vdot(a.root.right, b.root.right)) ** 2 > SAME_ROOT_MAC
 
 
-def _main_guess(problem: Problem, crossing: Crossing) -> complex:
-    """The crossing root's value at the crossing: the Rayleigh quotient of its unit eigenvector
-    (flutter), zero (divergence: a real root through zero)."""
+def _main_guess(a: np.ndarray, crossing: Crossing) -> complex:
+    """The crossing root's value at the crossing, where the search left no pair of vectors (``a``:
+    the matrix there): the Rayleigh quotient of its unit right eigenvector (flutter), zero
+    (divergence: a real root through zero), i 2 pi f without a vector."""
     if crossing.kind == "divergence" or crossing.vector is None:
         return 0.0 if crossing.kind == "divergence" else complex(1j * 2 * np.pi * crossing.frequency_hz)
     v = crossing.vector
-    return complex(np.vdot(v, problem.matrix.at(crossing.speed) @ v))
+    return complex(np.vdot(v, a @ v))
 
 
 @dataclass(frozen=True)
