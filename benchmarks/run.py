@@ -68,14 +68,15 @@ def best_time(func, repeat: int) -> float:
     return float(min(timed(func, cold=False) for _ in range(repeat)))
 
 
-def timed(func, cold: bool) -> float:
-    """Wall seconds of one call of ``func``; cold: the assembly's caches emptied first, as for a new
-    design (:func:`dpflutter.coupling.system.clear_caches`)."""
+def timed(func, cold: bool, clock=time.perf_counter) -> float:
+    """Seconds of one call of ``func`` by ``clock`` (wall; ``time.process_time`` for this process's
+    CPU alone); cold: the assembly's caches emptied first, as for a new design
+    (:func:`dpflutter.coupling.system.clear_caches`)."""
     if cold:
         clear_caches()
-    t0 = time.perf_counter()
+    t0 = clock()
     func()
-    return time.perf_counter() - t0
+    return clock() - t0
 
 
 def distributed(model: dpflutter.Model, count: int) -> dpflutter.Model:

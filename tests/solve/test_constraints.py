@@ -43,3 +43,30 @@ def test_reselected_refuses_another_rank():
     smaller = constraint_basis(c[:2], g[:, :2])
     with pytest.raises(np.linalg.LinAlgError):
         a.reselected(smaller)
+
+
+@pytest.mark.parametrize("shape", [(3, 8), (30, 60), (12, 5), (6, 6)])
+def test_pivoted_qr_is_scipys_to_the_bit(shape):
+    """The direct LAPACK call gives scipy.linalg.qr's R and pivots exactly: the kept coordinates are
+    chosen at ties of the pivoting, so another rounding could choose other ones."""
+    import scipy.linalg
+
+    from dpflutter.solve.constraints import _upper_solve, pivoted_qr
+
+    rng = np.random.default_rng(sum(shape))
+    c = rng.standard_normal(shape)
+    c[:, 1::2] = c[:, ::2][:, : c[:, 1::2].shape[1]]  # tied columns, as a regular mesh makes them
+    _, r_ref, perm_ref = scipy.linalg.qr(c, mode="economic", pivoting=True)
+    r, perm = pivoted_qr(c)
+    np.testing.assert_array_equal(r, r_ref)
+    np.testing.assert_array_equal(perm, perm_ref)
+    k = min(shape) // 2  # a regular leading triangle (the tied columns follow the pivots)
+    b = rng.standard_normal((k, 3))
+    np.testing.assert_array_equal(_upper_solve(r[:k, :k], b), scipy.linalg.solve_triangular(r[:k, :k], b))
+
+
+def test_upper_solve_refuses_a_singular_factor():
+    from dpflutter.solve.constraints import _upper_solve
+
+    with pytest.raises(np.linalg.LinAlgError):
+        _upper_solve(np.array([[1.0, 2.0], [0.0, 0.0]]), np.ones((2, 1)))

@@ -13,6 +13,7 @@ here knows about wings.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,7 +56,7 @@ def selection_null_space(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     columns (R11 square, regular); the others are kept: q_dependent = -R11^-1 R12 q_kept.
     """
     n = c.shape[1]
-    _, r, perm = scipy.linalg.qr(c, mode="economic", pivoting=True)
+    r, perm = pivoted_qr(c)
     diag = np.abs(np.diag(r))
     rank = int(np.sum(diag > max(c.shape) * np.finfo(float).eps * diag.max())) if diag.size else 0
     dependent, kept = perm[:rank], np.sort(perm[rank:])
@@ -66,8 +67,39 @@ def selection_null_space(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     position = np.empty(n, dtype=int)
     position[perm] = np.arange(n)
     r12 = r[:rank, position[kept]]
-    z[dependent] = -scipy.linalg.solve_triangular(r11, r12)
+    z[dependent] = -_upper_solve(r11, r12)
     return z, kept
+
+
+def pivoted_qr(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """R (min(k, n), n) and the permutation ``perm`` of c P = Q R (c: (k, n)), by LAPACK's
+    column-pivoted QR (geqp3) with its optimal workspace: what ``scipy.linalg.qr(c,
+    mode="economic", pivoting=True)`` returns (the same routine and workspace, so the same bits:
+    the pivots' ties must break alike), without its argument checks, which cost 3 x the
+    factorisation of a 30 x 60 wing constraint matrix (0.09 ms against 0.03 ms, measured)."""
+    geqp3 = _lapack("geqp3", c.dtype.char)
+    lwork = int(geqp3(c, lwork=-1)[-2][0].real)
+    qr, jpvt, _tau, _work, info = geqp3(c, lwork=lwork)
+    if info < 0:
+        raise ValueError(f"illegal value in argument {-info} of LAPACK geqp3")
+    return np.triu(qr[: min(c.shape)]), jpvt - 1
+
+
+def _upper_solve(r: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """R^-1 B for an upper triangular R (LAPACK trtrs, as ``scipy.linalg.solve_triangular``)."""
+    x, info = _lapack("trtrs", r.dtype.char)(r, b, lower=0)
+    if info > 0:
+        raise np.linalg.LinAlgError(f"singular triangular factor: zero on diagonal {info}")
+    if info < 0:
+        raise ValueError(f"illegal value in argument {-info} of LAPACK trtrs")
+    return x
+
+
+@functools.lru_cache(maxsize=None)
+def _lapack(name: str, dtype: str):
+    """The LAPACK routine ``name`` for arrays of type ``dtype`` (scipy.linalg.get_lapack_funcs,
+    whose lookup costs 15 us: found once)."""
+    return scipy.linalg.get_lapack_funcs((name,), dtype=np.dtype(dtype))[0]
 
 
 def constraint_basis(c: np.ndarray, g: np.ndarray) -> ConstraintBasis:
