@@ -195,8 +195,8 @@ def propeller_parts(p: Propeller, attachment: bytes, columns: int) -> tuple[Seco
 
 
 def clear_caches() -> None:
-    """Empty the caches of the assembly: wing structures, their damping, propeller parts and the
-    planforms' lattice solutions, assembled beam stiffnesses (a benchmark's "new design"; the
+    """Empty the caches of the assembly: wing structures, their damping, propeller pivots and parts,
+    the planforms' lattice solutions, assembled beam stiffnesses (a benchmark's "new design"; the
     constraint bases, which depend on the geometry alone, are kept)."""
     for cache in (wing_structure, wing_damping, pivot_attachment, propeller_part, propeller_parts, steady_loading):
         cache.cache_clear()
