@@ -57,7 +57,7 @@ def measure(model: dpflutter.Model, counts: list[int], repeat: int, cold: bool) 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--repeat", type=int, default=11)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     base = dpflutter.load_model(EXAMPLE)

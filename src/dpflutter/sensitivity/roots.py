@@ -47,11 +47,12 @@ class Eigentriple:
 
 
 def eigentriple(
-    a: np.ndarray, guess: complex, start: np.ndarray | None = None, absolute: float = 0.0
+    a: np.ndarray, guess: complex, start: np.ndarray | None = None, absolute: float = 0.0,
+    left_start: np.ndarray | None = None,
 ) -> Eigentriple | None:
     """The eigenvalue of ``a`` nearest ``guess`` with both eigenvectors, or None when inverse iteration
-    cannot single it out (:mod:`dpflutter.solve.inverse`). start: a starting right vector;
-    absolute: precision (1/s) enough for a root near zero, e.g. the rounding level of ``a``.
+    cannot single it out (:mod:`dpflutter.solve.inverse`). start, left_start: starting right and
+    left vectors; absolute: precision (1/s) enough for a root near zero, e.g. the rounding level of ``a``.
 
     The value returned is the two-sided Rayleigh quotient psi^H A phi / psi^H phi, exact to second
     order in the vectors' errors.
@@ -59,7 +60,7 @@ def eigentriple(
     for shift in (guess, guess + SHIFT_OFFSET * max(abs(guess), 1.0)):
         with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore"):
             warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)  # a shift that is exactly an eigenvalue
-            found = nearest_eigenpair(a, shift, start, absolute)
+            found = nearest_eigenpair(a, shift, start, absolute, left_start)
         if found is not None and np.all(np.isfinite(found[1])) and np.all(np.isfinite(found[2])):
             return known_triple(a, found[1], found[2])
     return None
@@ -113,13 +114,13 @@ def crossing_point(
     """
     precision = window if precision is None else precision
     u = float(speed)
-    last = False
+    last, left = False, None
     for _ in range(NEWTON_STEPS):
         rounding = float(matrix.rounding(u))
-        root, first = (first, None) if first is not None else (eigentriple(matrix.at(u), guess, start, rounding), None)
+        root, first = (first, None) if first is not None else (eigentriple(matrix.at(u), guess, start, rounding, left), None)
         if root is None:
             return None
-        slope = complex(root.derivative(matrix.slope(u)))
+        slope = complex(matrix.weights(u, derivative=True) @ root.derivative(matrix.matrices))  # ds/dU, term by term
         if slope.real == 0.0:
             return None
         step = -root.value.real / slope.real
@@ -128,5 +129,5 @@ def crossing_point(
         if abs(u + step - speed) > window + rounding / abs(slope.real):
             return None  # beyond the bracket, widened by where the search puts an onset (below)
         last = abs(step) <= precision or abs(root.value.real) <= rounding
-        u, guess, start = u + step, root.value + slope * step, root.right
+        u, guess, start, left = u + step, root.value + slope * step, root.right, root.left
     return None

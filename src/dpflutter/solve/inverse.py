@@ -33,7 +33,8 @@ def nearest_eigenvalue(
 
 
 def nearest_eigenpair(
-    a: np.ndarray, shift: complex, start: np.ndarray | None = None, absolute: float = 0.0
+    a: np.ndarray, shift: complex, start: np.ndarray | None = None, absolute: float = 0.0,
+    left_start: np.ndarray | None = None,
 ) -> tuple[complex, np.ndarray, np.ndarray] | None:
     """The eigenvalue of ``a`` nearest ``shift`` with its unit right and left eigenvectors, or None.
 
@@ -42,13 +43,14 @@ def nearest_eigenpair(
     start: a starting right vector; the left one starts from the right eigenvector found, whose
     component along the left one is 1 / (phi^H psi) by biorthogonality, never zero (its conjugate's
     is conj(phi^T phi) / (phi^H psi), about zero for a circular whirl mode). absolute: as for
-    :func:`nearest_eigenvalue`.
+    :func:`nearest_eigenvalue`. left_start: a starting left vector instead (the left eigenvector
+    at a nearby parameter: fewer steps).
     """
     factors = _shifted_lu(a, shift)
     right = _iterate(factors, shift, start, absolute, 0)
     if right is None:
         return None
-    left = _iterate(factors, np.conj(shift), right[1], absolute, 2)
+    left = _iterate(factors, np.conj(shift), right[1] if left_start is None else left_start, absolute, 2)
     return None if left is None else (right[0], right[1], left[1])
 
 

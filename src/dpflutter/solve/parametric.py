@@ -80,14 +80,23 @@ class ParametricMatrix:
         sec. 6). It scales with the problem: a stiff structure (a large ||M^-1 K||) raises it.
         Measured on stiff stand-in models, the actual error of the low roots is 0.06-0.17 of it.
         """
-        u = np.atleast_1d(np.asarray(speeds, dtype=float))
+        if np.ndim(speeds) == 0:  # one speed: (k,) weights, no stacking
+            return np.finfo(float).eps * float(np.abs(self.weights(speeds)) @ self.term_norms)
+        u = np.asarray(speeds, dtype=float)
         weights = np.stack([np.abs(f(u)) for f in self.coefficients], axis=-1)
-        out = np.finfo(float).eps * weights @ self.term_norms
-        return out[0] if np.ndim(speeds) == 0 else out
+        return np.finfo(float).eps * weights @ self.term_norms
+
+    def weights(self, speed: float, derivative: bool = False) -> np.ndarray:
+        """The coefficients f_k(U) at one speed (m/s), (k,); derivative: df_k/dU instead (per m/s,
+        by :meth:`slope`'s central differences). A(U) = weights(U) @ matrices: a scalar such as
+        psi^H A(U) phi needs the k products psi^H A_k phi only, not A(U)."""
+        u = np.array([float(speed)])
+        rate = _coefficient_rate if derivative else _coefficient_value
+        return np.array([rate(f, u)[0] for f in self.coefficients])
 
     def at(self, speeds: np.ndarray | float) -> np.ndarray:
         """Matrices at the given speeds: (s, N, N) for an array, (N, N) for a scalar."""
-        return self._combined(speeds, lambda f, u: f(u))
+        return self._combined(speeds, _coefficient_value)
 
     def slope(self, speeds: np.ndarray | float) -> np.ndarray:
         """dA/dU at the given speeds, 1/s per m/s: (s, N, N) for an array, (N, N) for a scalar.
@@ -95,12 +104,7 @@ class ParametricMatrix:
         Central differences of the scalar coefficients f_k (step SLOPE_STEP max(|U|, 1 m/s)):
         exact for the powers U^0..U^2, error ~ SLOPE_STEP^2 for smooth ones, rounding ~ eps / SLOPE_STEP.
         """
-
-        def rate(f: Coefficient, u: np.ndarray) -> np.ndarray:
-            h = SLOPE_STEP * np.maximum(np.abs(u), 1.0)
-            return (f(u + h) - f(u - h)) / (2 * h)
-
-        return self._combined(speeds, rate)
+        return self._combined(speeds, _coefficient_rate)
 
     def _combined(self, speeds: np.ndarray | float, weight: Callable[[Coefficient, np.ndarray], np.ndarray]) -> np.ndarray:
         """sum_k weight(f_k, U) A_k at the given speeds, (s, N, N) or (N, N) for a scalar: one matmul."""
@@ -115,6 +119,16 @@ class ParametricMatrix:
     def project(self, left: np.ndarray, right: np.ndarray) -> "ParametricMatrix":
         """The parametric matrix left @ A(U) @ right (for reduced bases)."""
         return ParametricMatrix(self.coefficients, left @ self.matrices @ right)
+
+
+def _coefficient_value(f: Coefficient, u: np.ndarray) -> np.ndarray:
+    return f(u)
+
+
+def _coefficient_rate(f: Coefficient, u: np.ndarray) -> np.ndarray:
+    """df/dU at speeds ``u`` by central differences, step SLOPE_STEP max(|U|, 1 m/s)."""
+    h = SLOPE_STEP * np.maximum(np.abs(u), 1.0)
+    return (f(u + h) - f(u - h)) / (2 * h)
 
 
 @dataclass
