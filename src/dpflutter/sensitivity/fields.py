@@ -26,7 +26,7 @@ mass: d(M^-1 X) = M^-1 (dX - dM M^-1 X). Then, at any speed:
 A change of propeller fields only builds the changed propellers' parts, which are the change
 itself on that basis (:func:`dpflutter.coupling.system.propeller_change`); any other change is
 assembled whole. One build per smooth field instead of the two of a central difference brings N
-derivatives to about 1.05 + 0.08 N searches on the P2006T and 1.05 + 0.03 N on the
+derivatives to about 1.04 + 0.07 N searches on the P2006T and 1.04 + 0.03 N on the
 six-propeller wing (benchmarks/sensitivities.py, docs/optimization.md).
 """
 
