@@ -12,3 +12,27 @@ ROOT = Path(__file__).resolve().parent.parent
 def _repository_root(monkeypatch):
     monkeypatch.chdir(ROOT)
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join(filter(None, [str(ROOT / "src"), os.environ.get("PYTHONPATH")])))
+
+
+@pytest.fixture
+def refuse_field(monkeypatch):
+    """refuse_field(path) makes the derivative of the field ``path`` refused, as that of a field
+    that changes the model's coordinates is (no bundled model has one since the reselection of
+    kept coordinates), and returns the message it raises."""
+    from dpflutter.errors import StudyError
+    from dpflutter.sensitivity import design
+
+    real = design.matrix_slope
+
+    def refuse(refused_path: str) -> str:
+        message = f"{refused_path}: changes the model's coordinates (its degrees of freedom), so it has no derivative here"
+
+        def slope(problem, path, data=None):
+            if path == refused_path:
+                raise StudyError(message)
+            return real(problem, path, data)
+
+        monkeypatch.setattr(design, "matrix_slope", slope)
+        return message
+
+    return refuse

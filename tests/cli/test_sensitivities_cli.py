@@ -56,3 +56,21 @@ def test_bad_input_is_one_line_and_exit_2(args, message):
     assert out.exit_code == 2
     lines = [line for line in out.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and message in lines[0] and "Traceback" not in out.output
+
+
+def test_all_leaves_a_refused_field_out_and_keeps_the_others(refuse_field):
+    """``--all`` on a model where one field has no derivative: exit 0, the field under "refused"
+    with its reason, a warning on stderr, every other field differentiated (nothing computed is lost)."""
+    from dpflutter.studies.paths import continuous_fields
+
+    message = refuse_field("wing.chord[1]")
+    out = run("--all", "--json")
+    assert out.exit_code == 0, out.output
+    data = json.loads(out.stdout)
+    assert data["refused"] == {"wing.chord[1]": message}
+    fields = continuous_fields(dpflutter.load_model(EXAMPLE))
+    assert set(data["derivatives"]) == set(fields) - {"wing.chord[1]"}
+    assert "left out, no derivative: wing.chord[1]" in out.stderr
+    table = run("--all")
+    assert table.exit_code == 0 and "left out (no derivative here): wing.chord[1]" in table.stdout
+    assert run("--param", "wing.chord[1]").exit_code == 2  # asked for by name, it is an error

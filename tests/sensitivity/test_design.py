@@ -209,3 +209,20 @@ def test_an_onset_located_at_zero_has_no_derivative():
     s = dpflutter.sensitivities(model, ["wing.elastic_axis"])
     assert s.derivative("wing.elastic_axis", "flutter_speed") is None
     assert any("flutter at 0 m/s" in w and "no derivative" in w for w in s.warnings)
+
+
+def test_a_refused_field_stops_the_call_or_is_left_out_when_asked(refuse_field):
+    """A field with no derivative raises, as before; with skip_refused (``--all``) it is left out
+    with its reason and a warning, and the other fields' derivatives are those of a call without it."""
+    model = dpflutter.load_model("examples/p2006t.yaml")
+    kept = ["wing.torsional_stiffness", "propellers[0].nacelle_mass"]
+    alone = dpflutter.sensitivities(model, kept)
+    message = refuse_field("wing.semi_span")
+    with pytest.raises(StudyError, match="changes the model's coordinates"):
+        dpflutter.sensitivities(model, [kept[0], "wing.semi_span", kept[1]])
+    s = dpflutter.sensitivities(model, [kept[0], "wing.semi_span", kept[1]], skip_refused=True)
+    assert s.refused == {"wing.semi_span": message} and list(s.values) == kept
+    assert s.summary()["refused"] == {"wing.semi_span": message}
+    assert any(w.startswith("left out, no derivative: wing.semi_span:") for w in s.warnings)
+    for path in kept:
+        assert s.derivative(path, "critical_speed") == alone.derivative(path, "critical_speed")

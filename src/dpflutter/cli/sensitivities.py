@@ -9,14 +9,16 @@ from dpflutter.errors import StudyError
 
 #: The JSON keys of the command (issue 11), a subset of :meth:`Sensitivities.summary`.
 KEYS = ("critical_speed", "critical_type", "critical_mode", "flutter_speed", "flutter_frequency_hz", "flutter_mode",
-        "divergence_speed", "onsets", "values", "derivatives", "elasticities", "one_sided", "warnings")
+        "divergence_speed", "onsets", "values", "derivatives", "elasticities", "one_sided", "refused", "warnings")
 
 
 @click.command("sensitivities")
 @model_argument
 @click.option("--param", "params", multiple=True, metavar="PATH",
               help="Model field to differentiate with respect to, e.g. wing.torsional_stiffness; repeat for more.")
-@click.option("--all", "every", is_flag=True, help="Every continuous design field of the model (wing, propellers, flight).")
+@click.option("--all", "every", is_flag=True,
+              help="Every continuous design field of the model (wing, propellers, flight); a field with no "
+                   "derivative here is left out with a warning (under 'refused' in the JSON).")
 @case_option
 @json_option
 @plot_option
@@ -29,7 +31,7 @@ def command(model_file: str, params: tuple[str, ...], every: bool, case: str, as
         raise StudyError("give at least one --param PATH (e.g. --param wing.torsional_stiffness) or --all")
     model = load(model_file)
     paths = list(params) + (continuous_fields(model) if every else [])
-    result = sensitivities(model, paths, case)
+    result = sensitivities(model, paths, case, skip_refused=every)
     for warning in result.warnings:
         click.echo(f"warning: {warning}", err=True)
     if plot_dir:
@@ -66,3 +68,5 @@ def print_table(result) -> None:
         )
     click.echo("  dVcrit/dp: m/s per unit of the field (SI); %/%: % change of the speed per 1 % change of the field;")
     click.echo("  ranked by |elasticity| of the critical speed; '-': no onset, or one-sided only (a kink: see --json)")
+    if result.refused:
+        click.echo(f"  left out (no derivative here): {', '.join(result.refused)}")

@@ -24,6 +24,7 @@ from dpflutter.analysis.problem import Problem
 from dpflutter.analysis.result import FlutterResult
 from dpflutter.analysis.sweep import solve
 from dpflutter.analysis.threads import small_problem_threads
+from dpflutter.errors import StudyError
 from dpflutter.model.schema import Model
 from dpflutter.sensitivity.fields import MatrixSlope, matrix_slope
 from dpflutter.sensitivity.onsets import Onset, OnsetSlope, Slope, combine, design_onsets, onset_slope, smooth_minimum
@@ -56,6 +57,8 @@ class Sensitivities:
     slopes: dict[str, dict[str, Slope]]
     warnings: list[str] = field(default_factory=list)
     onset_slopes: dict[str, list[OnsetSlope]] = field(default_factory=dict)  # per field, one per onset
+    #: fields left out because no derivative can be taken there, with why (``skip_refused``)
+    refused: dict[str, str] = field(default_factory=dict)
 
     def smooth_critical(self, rho: float) -> tuple[float | None, dict[str, float]]:
         """The onsets' smooth minimum speed (m/s; :func:`~dpflutter.sensitivity.onsets.smooth_minimum`,
@@ -124,16 +127,20 @@ class Sensitivities:
             "derivatives": {path: {key: s.value for key, s in row.items()} for path, row in self.slopes.items()},
             "elasticities": {path: {key: self.elasticity(path, key) for key in SPEEDS} for path in self.slopes},
             "one_sided": {path: row for path, row in one_sided.items() if row},
+            "refused": dict(self.refused),
             "warnings": list(self.warnings),
         }
 
 
-def sensitivities(model: Model, params: Iterable[str], case: str = "coupled") -> Sensitivities:
+def sensitivities(model: Model, params: Iterable[str], case: str = "coupled", skip_refused: bool = False) -> Sensitivities:
     """Derivatives of the critical, flutter and divergence speeds (m/s per unit) and of the flutter
     frequency (Hz per unit) with respect to each model field in ``params`` (paths such as
     ``wing.torsional_stiffness``, ``propellers[0].span_position``, ``wing.bending_stiffness[1]``).
 
-    Raises StudyError for a path that names no continuous field of the model, before any work.
+    Raises StudyError for a path that names no continuous field of the model, before any work,
+    and for a field with no derivative here (one that changes the model's coordinates, or has no
+    valid model within a step of its value); skip_refused: leave such a field out instead, with a
+    warning and its reason in ``refused``, and keep the others (``dpflutter sensitivities --all``).
     """
     params = list(dict.fromkeys(params))
     data = model.model_dump(mode="json")
@@ -141,19 +148,19 @@ def sensitivities(model: Model, params: Iterable[str], case: str = "coupled") ->
         check_path(model, path, data)
         value_of(data, path)
     problem, _, result = prepare(model, case, searched=True)  # the basis the analysis itself would use
-    return differentiate(problem, params, data, result=result)
+    return differentiate(problem, params, data, result=result, skip_refused=skip_refused)
 
 
 @small_problem_threads
 def differentiate(
     problem: Problem, params: list[str], data: dict | None = None, matrices: dict[str, MatrixSlope] | None = None,
-    every: bool = False, result: FlutterResult | None = None,
+    every: bool = False, result: FlutterResult | None = None, skip_refused: bool = False,
 ) -> Sensitivities:
     """:func:`sensitivities` of a prepared problem; data: its model's ``model_dump(mode="json")``;
     matrices: dA/dp of the fields if already built (:func:`dpflutter.sensitivity.fields.matrix_slope`);
     every: locate and differentiate every onset of the full sweep (:func:`dpflutter.analysis.solve`),
     not only the first of each kind of the fast search (for :meth:`Sensitivities.smooth_critical`);
-    result: the fast search on ``problem`` if already done."""
+    result: the fast search on ``problem`` if already done; skip_refused: as for :func:`sensitivities`."""
     data = problem.model.model_dump(mode="json") if data is None else data
     matrices = {} if matrices is None else matrices
     if every:
@@ -162,9 +169,16 @@ def differentiate(
         result = search(problem)
     onsets, warnings = design_onsets(problem, result, every)
     tolerance = problem.model.analysis.speed_tolerance
-    values, slopes, onset_slopes = {}, {}, {}
+    values, slopes, onset_slopes, refused = {}, {}, {}, {}
     for path in params:
-        slope = matrices[path] if path in matrices else matrix_slope(problem, path, data)
+        try:
+            slope = matrices[path] if path in matrices else matrix_slope(problem, path, data)
+        except StudyError as exc:
+            if not skip_refused:
+                raise
+            refused[path] = str(exc)
+            warnings.append(f"left out, no derivative: {exc}")
+            continue
         values[path] = slope.value
         per_onset = [(o, onset_slope(o, slope)) for o in onsets]
         onset_slopes[path] = [s for _, s in per_onset]
@@ -176,7 +190,7 @@ def differentiate(
             low = min((o.speed for o, _ in mine), default=None)
             row[key] = combine([(o, s) for o, s in mine if o.speed <= low + tolerance], what)
         slopes[path] = row
-    return Sensitivities(result, onsets, values, slopes, warnings + _switch_warnings(slopes), onset_slopes)
+    return Sensitivities(result, onsets, values, slopes, warnings + _switch_warnings(slopes), onset_slopes, refused)
 
 
 def _switch_warnings(slopes: dict[str, dict[str, Slope]]) -> list[str]:
