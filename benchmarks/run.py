@@ -192,10 +192,19 @@ def whole_process_report(repeat: int) -> dict:
     matrices = old_problem.matrix.at(np.linspace(0.0, 200.0, 202))
     floor = best_time(lambda: np.linalg.eigvals(matrices), max(1, repeat - 1))
     command = [sys.executable, "-m", "dpflutter", "flutter", str(GOLAND), "--json"]
-    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1] / "src"))
-    process = best_time(lambda: subprocess.run(command, check=True, capture_output=True, env=env), repeat)
+    # Python's default: bytecode cached after the first run (a shell that sets
+    # PYTHONDONTWRITEBYTECODE, as some sandboxes do, compiles the package again in every process)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPATH"] = str(Path(__file__).resolve().parents[1] / "src")
+
+    def run():
+        subprocess.run(command, check=True, capture_output=True, env=env)
+
+    run()  # the first run writes the bytecode
+    process = best_time(run, repeat)
     return {"command": "dpflutter flutter examples/goland.yaml --json", "floor_dimension": old_problem.matrix.size,
-            "floor_matrices": 202, "floor_seconds": floor, "process_seconds": process, "ratio": process / floor}
+            "floor_matrices": 202, "floor_seconds": floor, "process_seconds": process, "ratio": process / floor,
+            "bytecode_cached": True}
 
 
 def study_parameters(count: int, seed: int = 0) -> np.ndarray:
