@@ -80,19 +80,22 @@ class ParametricMatrix:
         sec. 6). It scales with the problem: a stiff structure (a large ||M^-1 K||) raises it.
         Measured on stiff stand-in models, the actual error of the low roots is 0.06-0.17 of it.
         """
-        if np.ndim(speeds) == 0:  # one speed: (k,) weights, no stacking
-            return np.finfo(float).eps * float(np.abs(self.weights(speeds)) @ self.term_norms)
         u = np.asarray(speeds, dtype=float)
-        weights = np.stack([np.abs(f(u)) for f in self.coefficients], axis=-1)
-        return np.finfo(float).eps * weights @ self.term_norms
+        out = np.finfo(float).eps * np.abs(self._table(np.atleast_1d(u), _coefficient_value)) @ self.term_norms
+        return float(out[0]) if u.ndim == 0 else out
 
     def weights(self, speed: float, derivative: bool = False) -> np.ndarray:
         """The coefficients f_k(U) at one speed (m/s), (k,); derivative: df_k/dU instead (per m/s,
         by :meth:`slope`'s central differences). A(U) = weights(U) @ matrices: a scalar such as
         psi^H A(U) phi needs the k products psi^H A_k phi only, not A(U)."""
-        u = np.array([float(speed)])
-        rate = _coefficient_rate if derivative else _coefficient_value
-        return np.array([rate(f, u)[0] for f in self.coefficients])
+        return self._table(np.array([float(speed)]), _coefficient_rate if derivative else _coefficient_value)[0]
+
+    def _table(self, u: np.ndarray, weight: Callable[[Coefficient, np.ndarray], np.ndarray]) -> np.ndarray:
+        """weight(f_k, U) of every coefficient at the speeds ``u`` (m/s, at least 1-D): u.shape + (k,)."""
+        table = np.empty(u.shape + (len(self.coefficients),))
+        for k, f in enumerate(self.coefficients):  # a few coefficients
+            table[..., k] = weight(f, u)
+        return table
 
     def at(self, speeds: np.ndarray | float) -> np.ndarray:
         """Matrices at the given speeds: (s, N, N) for an array, (N, N) for a scalar."""
@@ -110,10 +113,7 @@ class ParametricMatrix:
         """sum_k weight(f_k, U) A_k at the given speeds, (s, N, N) or (N, N) for a scalar: one matmul."""
         scalar = np.ndim(speeds) == 0
         u = np.atleast_1d(np.asarray(speeds, dtype=float))
-        weights = np.empty((u.size, len(self.coefficients)))
-        for k, f in enumerate(self.coefficients):  # a few coefficients
-            weights[:, k] = weight(f, u)
-        out = (weights @ self.matrices.reshape(len(self.coefficients), -1)).reshape(u.shape + self.matrices.shape[1:])
+        out = (self._table(u, weight) @ self.matrices.reshape(len(self.coefficients), -1)).reshape(u.shape + self.matrices.shape[1:])
         return out[0] if scalar else out
 
     def project(self, left: np.ndarray, right: np.ndarray) -> "ParametricMatrix":
