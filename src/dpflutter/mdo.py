@@ -46,7 +46,7 @@ try:
 except ImportError as exc:  # pragma: no cover - exercised only without the extra
     raise ImportError('dpflutter.mdo needs OpenMDAO: pip install "dpflutter[mdo]" (or ".[mdo]" from a checkout)') from exc
 
-from dpflutter.analysis.basis import prepare, with_tracked_modes
+from dpflutter.analysis.basis import prepare
 from dpflutter.analysis.problem import Problem
 from dpflutter.errors import StudyError
 from dpflutter.model.load import load_model
@@ -136,9 +136,6 @@ class FlutterComponent(om.ExplicitComponent):
             return self._cache[1]
         try:
             model = with_values(self._data, dict(zip(self._paths, x)))
-            # the initial design's tracked modes too, widened where a root beyond the model's grew
-            # below its first onset (dpflutter.analysis.basis.more_tracked)
-            model = with_tracked_modes(model, self._initial.model.analysis.tracked_modes)
             problem = Problem(model, self.options["case"]).on_basis_of(self._initial)
             data = model.model_dump(mode="json")
             slopes = {path: matrix_slope(problem, path, data) for path in self._paths}

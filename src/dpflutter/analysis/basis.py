@@ -20,10 +20,10 @@ import numpy as np
 
 from dpflutter.analysis.problem import Problem
 from dpflutter.solve.bracket import bracketed_root
-from dpflutter.solve.critical import divergence_crossing, relative_growth, untracked_growth
+from dpflutter.solve.critical import divergence_crossing, relative_growth
 from dpflutter.solve.inverse import nearest_eigenvalue
 from dpflutter.solve.tracking import eigenvalues
-from dpflutter.model.schema import MAX_TRACKED_MODES, Model
+from dpflutter.model.schema import Model
 
 #: The first basis has this many modes more than analysis.tracked_modes (so that no tracked mode
 #: is the basis's last); each further size doubles it.
@@ -39,15 +39,11 @@ class BasisChoice:
     full_modes: int
     estimate: float | None
     tried: tuple[int | None, ...] = ()
-    #: the analysis.tracked_modes used, in order, when more were needed than the model's
-    #: (:func:`more_tracked`); empty when the model's own sufficed
-    tracked: tuple[int, ...] = ()
 
     def as_dict(self) -> dict:
         return {"modes": self.modes if self.modes is not None else self.full_modes, "full_modes": self.full_modes,
                 "reduced": self.modes is not None, "estimate_m_s": self.estimate,
-                "tried": [m if m is not None else self.full_modes for m in self.tried],
-                "tracked_modes": list(self.tracked)}
+                "tried": [m if m is not None else self.full_modes for m in self.tried]}
 
     def describe(self) -> str:
         if self.modes is None and self.estimate is None:
@@ -81,53 +77,13 @@ def prepare(model: Model, case: str, search=None, searched: bool = False):
     needs its result anyway).
 
     search: the critical-speed search used to compare sizes (default :func:`dpflutter.analysis.fast.search`).
-    Where the search shows a root beyond the tracked modes growing below its first onset, the
-    tracked modes are doubled and the choice made again (:func:`more_tracked`), and searched again
-    where the new choice needs no search of its own, until no such root is left; the problem's
-    model then has the larger ``analysis.tracked_modes``, and the choice lists those used.
     """
     if search is None:
         from dpflutter.analysis.fast import search
-    used = []
-    while True:
-        problem, choice, result = _choose_basis(model, case, search)
-        if result is None and (searched or used):  # a widened choice is checked again, searched or not
-            result = search(problem)
-        used.append(model.analysis.tracked_modes)
-        wider = more_tracked(problem, result)
-        if wider is None:
-            return problem, (replace(choice, tracked=tuple(used)) if len(used) > 1 else choice), result
-        model = wider
-
-
-def more_tracked(problem: Problem, result) -> Model | None:
-    """``problem``'s model with ``analysis.tracked_modes`` doubled when its fast search ``result``
-    shows a complex root beyond the tracked ones that starts to grow below the first onset (or with
-    no onset), else None (also when every oscillatory root is tracked already, or no search was made).
-
-    On a 6-propeller wing the ten lowest roots are mostly mount modes; a flutter of the first
-    torsion with two propellers' pitch at 137.5 m/s then went unreported below the divergence at
-    168.1 m/s (a random variant, tests/test_trust.py).
-    """
-    model = problem.model
-    tracked = model.analysis.tracked_modes
-    if result is None or problem.start.roots.size < tracked or tracked >= MAX_TRACKED_MODES:
-        return None
-    speeds, roots = result.speeds, result.roots
-    if speeds[0] > 0.0:  # the tracking starts at 0 m/s, below the range the result tabulates
-        speeds, roots = np.concatenate([[0.0], speeds]), np.vstack([problem.start.roots, roots])
-    if any(u != 0.0 and float(u) not in problem.solved_spectra for u in speeds):
-        return None  # not a fast search's result (its coarse spectra are not at hand)
-    every = np.stack([problem.start.every if u == 0.0 else problem.solved_spectra[float(u)].every for u in speeds])
-    hidden = untracked_growth(speeds, every, roots, problem.matrix.rounding(speeds))
-    if hidden is None or not hidden.below([c.speed for c in result.crossings if c.onset]):
-        return None
-    return with_tracked_modes(model, min(2 * tracked, MAX_TRACKED_MODES))
-
-
-def with_tracked_modes(model: Model, count: int) -> Model:
-    """``model`` with ``analysis.tracked_modes`` = count."""
-    return model.model_copy(update={"analysis": model.analysis.model_copy(update={"tracked_modes": count})})
+    problem, choice, result = _choose_basis(model, case, search)
+    if result is None and searched:
+        result = search(problem)
+    return problem, choice, result
 
 
 def _choose_basis(model: Model, case: str, search):

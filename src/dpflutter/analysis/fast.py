@@ -15,21 +15,22 @@ from dpflutter.solve.search import first_onsets
 
 @small_problem_threads
 def search(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
-    """The first flutter and divergence onsets only, on a coarse grid (:mod:`dpflutter.solve.search`).
+    """The certified first flutter and divergence onsets only, on a coarse grid (:mod:`dpflutter.solve.search`).
 
     The coarse grid covers 0 m/s to the top speed like :func:`dpflutter.analysis.solve`'s; the
     result's speeds and roots are the coarse grid's within the requested range; its crossings
-    are the first onset of each kind, refined to the model's speed tolerance.
+    are the first onset of each kind, located to the model's speed tolerance.
     """
     model = problem.model
     speeds = sweep_speeds(model) if speeds is None else np.asarray(speeds, dtype=float)
     start = problem.start
-    grid, tracked, onsets = first_onsets(
-        problem.matrix, tracking_grid(speeds)[0], start.every, start.roots, start.vectors, model.analysis.speed_tolerance,
-        start_left=start.left, solved=problem.solved_spectra,
+    grid, tracked, onsets, certified = first_onsets(
+        problem.matrix, tracking_grid(speeds)[0], start.roots, start.vectors, model.analysis.speed_tolerance,
+        problem.frequency_limit, solved=problem.solved_spectra,
     )
+    problem.certified[float(speeds[-1])] = certified  # for a full sweep of the same problem to take
     inside = grid >= speeds[0]
-    return result(problem, grid[inside], tracked.roots[inside], onsets, name_modes=False)
+    return result(problem, grid[inside], tracked.roots[inside], onsets, name_modes=False, certified=certified)
 
 
 #: The keys of :func:`critical_speeds`: the summary less the per-mode lists.

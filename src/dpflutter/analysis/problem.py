@@ -50,6 +50,9 @@ class Problem:
     #: spectra of :attr:`matrix` a fast search solved, by speed (m/s): a full sweep of this problem
     #: takes them (and empties this) instead of solving those speeds again (:func:`dpflutter.analysis.solve`)
     solved_spectra: dict = field(default_factory=dict, repr=False, compare=False)
+    #: the certified onsets a fast search found on :attr:`matrix`, by top speed (m/s): a full sweep of
+    #: this problem over the same speeds takes them (:class:`dpflutter.solve.certified.Certified`)
+    certified: dict = field(default_factory=dict, repr=False, compare=False)
     #: the model whose choice of kept coordinates the system takes (a wing with rigid components:
     #: :func:`dpflutter.coupling.system.in_selection_of`); None: this model's own
     coordinates_of: Model | None = field(default=None, repr=False, compare=False)
@@ -148,6 +151,21 @@ class Problem:
         return natural_modes(system.matrix("stiffness", 0.0), mass)
 
     @cached_property
+    def frequency_limit(self) -> float:
+        """The aerodynamic model's range of validity, rad/s: ``analysis.frequency_limit``, or by default
+        LIMIT_FACTOR times the in-vacuo frequency of the (tracked_modes + 2 x propellers)-th mode
+        (each propeller adds a pitch and a yaw mount mode, so the tracked_modes lowest wing modes lie
+        below it). Strip theory and Reed's derivatives describe the low modes that the beam resolves;
+        a root far above them (an unresolved kHz beam mode) growing is outside the model."""
+        given = self.model.analysis.frequency_limit
+        if given is not None:
+            return 2 * np.pi * float(given)
+        freqs = self.vacuum_modes.frequencies_hz
+        propellers = 0 if self.case == "wing-only" else len(self.model.propellers)
+        index = min(self.model.analysis.tracked_modes + 2 * propellers, freqs.size) - 1
+        return 2 * np.pi * LIMIT_FACTOR * float(freqs[index])
+
+    @cached_property
     def basis(self) -> ParticipationBasis:
         """The named basis that modes are described in (wing in-vacuo modes, propeller angles)."""
         return participation_basis(self.model, self.case)
@@ -216,6 +234,10 @@ class Problem:
         return Start(roots, above.vectors[:, chosen], spectrum.every, left)
 
 
+#: The default frequency limit is this many times the frequency of the highest mode it must keep:
+#: an octave of margin above the modes the analysis is built to resolve (a choice, docs/theory.md
+#: sec. 6; analysis.frequency_limit sets it).
+LIMIT_FACTOR = 2.0
 #: Roots within this relative frequency of the last tracked one are tracked with it: cutting a
 #: cluster of near-coincident roots (identical propellers) would make which ones are tracked
 #: arbitrary, and an untracked member could take a tracked one's place.

@@ -13,7 +13,9 @@ from dpflutter.analysis.result import FlutterResult
 from dpflutter.analysis.threads import small_problem_threads
 from dpflutter.coupling.system import air_density
 from dpflutter.model.schema import Model
-from dpflutter.solve.critical import UntrackedGrowth, divergence_crossings, flutter_crossings, untracked_growth
+from dpflutter.solve.certified import Certified
+from dpflutter.solve.critical import Crossing, divergence_crossings, flutter_crossings
+from dpflutter.solve.search import crossing, first_onsets
 from dpflutter.solve.tracking import spectra, track
 
 #: The tracking grid has at least this many uniform speeds from 0 m/s to the top speed: a
@@ -54,18 +56,17 @@ def analyze(model: Model, case: str = "coupled", speeds: np.ndarray | None = Non
     progress: called as ``progress(done, total)`` with the speeds solved so far (a progress bar).
     """
     problem, choice, _ = prepare(model, case)
-    found = solve(problem, speeds, progress)
-    if choice.tracked:
-        found = replace(found, warnings=[
-            f"a root beyond the {choice.tracked[0]} tracked modes grows below the first onset, so "
-            f"{choice.tracked[-1]} modes were tracked (analysis.tracked_modes raised from {choice.tracked[0]})"
-        ] + found.warnings)
-    return replace(found, basis=choice)
+    return replace(solve(problem, speeds, progress), basis=choice)
 
 
 @small_problem_threads
 def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> FlutterResult:
-    """:func:`analyze` on a prepared :class:`Problem` (reuses its matrices)."""
+    """:func:`analyze` on a prepared :class:`Problem` (reuses its matrices).
+
+    The first onset of each kind is the certified search's (:mod:`dpflutter.solve.certified`), the
+    same as :func:`dpflutter.analysis.fast.search` gives; the tracked roots' crossings above it are
+    every later onset and recovery the sweep sees, located to the speed tolerance.
+    """
     model = problem.model
     speeds = sweep_speeds(model) if speeds is None else np.asarray(speeds, dtype=float)
     grid, requested = tracking_grid(speeds)
@@ -76,6 +77,11 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
         done[0] += count
         progress(done[0], grid.size - 1)
 
+    certified = problem.certified.get(float(speeds[-1]))
+    if certified is None:
+        _, coarse, _, certified = first_onsets(problem.matrix, grid, start.roots, start.vectors,
+                                               model.analysis.speed_tolerance, problem.frequency_limit,
+                                               solved=problem.solved_spectra)
     reused = dict(problem.solved_spectra)  # a fast search's, taken: not kept with the result (result.problem)
     problem.solved_spectra.clear()
     known = spectra(problem.matrix, grid[1:], advance if progress is not None else None, known=reused)
@@ -84,23 +90,39 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
     every = np.stack([start.every] + [s.every for s in known])
     found = flutter_crossings(problem.matrix, grid, tracked.roots, tol, tracked.vectors)
     found += divergence_crossings(problem.matrix, grid, every, tol)
-    hidden = untracked_growth(grid, every, tracked.roots, problem.matrix.rounding(grid))
-    return result(problem, speeds, tracked.roots[requested], found, untracked=hidden)
+    found = certified_first(found, certified, grid, tracked, problem.frequency_limit, tol)
+    return result(problem, speeds, tracked.roots[requested], found, certified=certified)
+
+
+def certified_first(found: list[Crossing], certified: Certified, grid: np.ndarray, tracked, limit: float,
+                    tolerance: float) -> list[Crossing]:
+    """The sweep's crossings with the certified first onsets in charge: of each kind, the crossings
+    below its certified first onset (less the tolerance) are dropped, the certified onset is added
+    unless the sweep has it within the tolerance, and flutter crossings above the frequency limit
+    (rad/s) are dropped (outside the aerodynamic model)."""
+    found = [c for c in found if not (c.kind == "flutter" and 2 * np.pi * c.frequency_hz > limit)]
+    for kind in ("flutter", "divergence"):
+        onset = getattr(certified, kind)
+        first = onset.speed if onset is not None else np.inf
+        found = [c for c in found if c.kind != kind or c.speed >= first - tolerance]
+        if onset is not None and not any(c.kind == kind and c.onset and abs(c.speed - first) <= tolerance for c in found):
+            found.append(crossing(onset, grid, tracked))
+    return sorted(found, key=lambda c: c.speed)
 
 
 def result(problem: Problem, speeds: np.ndarray, roots: np.ndarray, found: list, name_modes: bool = True,
-           untracked: UntrackedGrowth | None = None) -> FlutterResult:
+           certified: Certified | None = None) -> FlutterResult:
     """Assemble the result: names of the tracked modes and of each crossing from their shapes, warnings.
 
     name_modes: False leaves the tracked modes numbered only (the fast search of design studies
-    reports the crossings' modes, which are still named from their shapes); untracked: where a
-    root beyond the tracked ones starts to grow (:func:`dpflutter.solve.critical.untracked_growth`).
+    reports the crossings' modes, which are still named from their shapes); certified: the
+    certified search's result (growth beyond the frequency limit is warned about).
     """
     model = problem.model
     start = problem.start
     modes = [problem.participation(start.vectors[:, k], start.left_of(k)) for k in range(start.roots.size)] if name_modes else []
     names = [p.name for p in modes] if name_modes else [f"mode {k + 1}" for k in range(start.roots.size)]
-    crossings, warnings = findings(problem, found, speeds, names, untracked)
+    crossings, warnings = findings(problem, found, speeds, names, certified)
     return FlutterResult(
         name=model.name,
         case=problem.case,

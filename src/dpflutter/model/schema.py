@@ -511,13 +511,19 @@ MAX_TRACKED_MODES = 500
 class Analysis(Strict):
     """Solver settings."""
 
-    tracked_modes: Whole = Field(10, ge=1, le=MAX_TRACKED_MODES, description="count; number of lowest structural modes tracked in the sweep (at least: doubled where a root beyond them grows below the critical speed, docs/theory.md sec. 6).")
+    tracked_modes: Whole = Field(10, ge=1, le=MAX_TRACKED_MODES, description="count; number of lowest structural modes tracked in the sweep and named in its table (the critical speed counts every root, tracked or not: docs/theory.md sec. 6).")
     reduced_modes: Annotated[Whole, Field(ge=1, le=100000)] | Literal["auto", "full"] = Field(
         "auto",
         description="count; in-vacuo modes the structure is projected on. 'auto': grow the basis until the critical "
         "speeds move by less than speed_tolerance (docs/theory.md, sec. 6); 'full': no reduction; a number: that many.",
     )
     speed_tolerance: Real = Field(0.01, gt=0.0, le=10.0, description="m/s; critical speeds are refined to this.")
+    frequency_limit: Real | None = Field(
+        None, gt=0.0, le=1.0e6,
+        description="Hz; the aerodynamic model's range of validity: a root above it that grows is reported as outside "
+        "the model, never as the critical speed. Default (unset): twice the in-vacuo frequency of the "
+        "(tracked_modes + 2 x propellers)-th mode, so that the tracked wing modes lie well inside (docs/theory.md, sec. 6).",
+    )
 
 
 def _pairs(value: Any) -> Any:

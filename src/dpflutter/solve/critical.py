@@ -142,44 +142,6 @@ def flutter_crossing(
     return Crossing("flutter", speed, abs(root.imag) / (2 * np.pi), mode, onset, vector, left)
 
 
-@dataclass(frozen=True)
-class UntrackedGrowth:
-    """A complex root beyond the tracked ones that starts to grow between ``speeds`` (u0, u1), m/s,
-    at ``frequency_hz`` (at u1)."""
-
-    speeds: tuple[float, float]
-    frequency_hz: float
-
-    def below(self, onsets: list[float]) -> bool:
-        """Whether it may start below the lowest of ``onsets`` (m/s): its interval begins there, or there is none."""
-        return not onsets or self.speeds[0] < min(onsets)
-
-
-def untracked_growth(speeds: np.ndarray, every: np.ndarray, tracked: np.ndarray, rounding: np.ndarray) -> UntrackedGrowth | None:
-    """The first grid interval where a complex root that is not tracked starts to grow, or None.
-
-    every: (s, N) all eigenvalues at ``speeds``; tracked: (s, m) the tracked roots; rounding: (s,)
-    their rounding level, 1/s. Counted one per conjugate pair: the growing complex roots of the
-    whole spectrum less the growing tracked ones. A rise of that number over an interval is a
-    root the tracking does not follow starting to grow (its crossing is then refined by nobody).
-    """
-    level = np.asarray(rounding, dtype=float)[:, None]
-
-    def growing(roots: np.ndarray) -> np.ndarray:
-        return (relative_growth(roots, level) > 0) & (roots.imag > 0) & ~is_real(roots, level)
-
-    grows = growing(every)
-    extra = grows.sum(axis=1) - growing(tracked).sum(axis=1)
-    rise = np.flatnonzero(extra[1:] > extra[:-1])
-    if rise.size == 0:
-        return None
-    k = rise[0] + 1
-    candidates = every[k][grows[k]]  # the growing ones; the untracked is the farthest from every tracked root
-    distance = np.min(np.abs(candidates[:, None] - tracked[k][None, :]), axis=1) if tracked.shape[1] else np.abs(candidates)
-    root = candidates[np.argmax(distance)]
-    return UntrackedGrowth((float(speeds[k - 1]), float(speeds[k])), abs(root.imag) / (2 * np.pi))
-
-
 def determinant_sign(roots: np.ndarray) -> np.ndarray:
     """Sign of det A = prod(roots), per row: conjugate pairs contribute |root|^2 > 0."""
     phase = np.prod(roots / np.where(roots == 0, 1.0, np.abs(roots)), axis=-1).real

@@ -28,6 +28,11 @@ class Power:
     def __call__(self, speeds: np.ndarray) -> np.ndarray:
         return np.asarray(speeds, dtype=float) ** self.p
 
+    def curvature(self, speeds: np.ndarray) -> np.ndarray:
+        """d^2 f / dU^2 = p (p - 1) U^(p - 2), exact."""
+        u = np.asarray(speeds, dtype=float)
+        return np.zeros_like(u) if self.p < 2 else self.p * (self.p - 1) * u ** (self.p - 2)
+
 
 @dataclass(frozen=True)
 class ParametricMatrix:
@@ -116,9 +121,40 @@ class ParametricMatrix:
         out = (self._table(u, weight) @ self.matrices.reshape(len(self.coefficients), -1)).reshape(u.shape + self.matrices.shape[1:])
         return out[0] if scalar else out
 
+    def curvature(self, speeds: np.ndarray | float) -> np.ndarray:
+        """d^2A/dU^2 at the given speeds, 1/s per (m/s)^2: (s, N, N) or (N, N) for a scalar; exact for
+        :class:`Power` coefficients, central second differences of the others (step CURVATURE_STEP)."""
+        return self._combined(speeds, _coefficient_curvature)
+
     def project(self, left: np.ndarray, right: np.ndarray) -> "ParametricMatrix":
         """The parametric matrix left @ A(U) @ right (for reduced bases)."""
         return ParametricMatrix(self.coefficients, left @ self.matrices @ right)
+
+
+def dissipative_at_rest(a: np.ndarray) -> np.ndarray:
+    """The change of A(0) (N, N) that puts its growing roots on the imaginary axis, exactly in its
+    eigenbasis: -sum_g Re(s_g) x_g y_g over the roots s_g with Re s_g above their rounding error
+    (:func:`dpflutter.solve.rounding.rounding_errors`; x_g, y_g its right eigenvector and the
+    matching row of X^-1); zero when none grows, every other root is left as it is.
+
+    At rest a structure with dissipative and gyroscopic damping, in vacuo or in still air, cannot
+    gain energy: no root grows. The finite-volume beam is not variational (its constrained mass
+    W^T M Z is not symmetric), and with damping, or two nearly coincident modes, a pair can then
+    grow at 0 m/s by a discretisation error (g 2.5e-6 at 113.75 Hz on the P2006T with its c.g. at
+    64 % chord), which vanishes as the mesh is refined. That growth, and only that, is removed
+    (docs/theory.md, sec. 2): a model without it is left exactly as it is.
+    """
+    from dpflutter.solve.rounding import rounding_errors  # noqa: PLC0415 (solve.rounding is a leaf; here for one call)
+
+    values, right = np.linalg.eig(a)
+    try:
+        left = np.linalg.inv(right)
+    except np.linalg.LinAlgError:
+        return np.zeros_like(a)
+    growing = values.real > rounding_errors(a, right, left)
+    if not growing.any():
+        return np.zeros_like(a)
+    return -((right[:, growing] * values.real[growing]) @ left[growing]).real
 
 
 def _coefficient_value(f: Coefficient, u: np.ndarray) -> np.ndarray:
@@ -129,6 +165,20 @@ def _coefficient_rate(f: Coefficient, u: np.ndarray) -> np.ndarray:
     """df/dU at speeds ``u`` by central differences, step SLOPE_STEP max(|U|, 1 m/s)."""
     h = SLOPE_STEP * np.maximum(np.abs(u), 1.0)
     return (f(u + h) - f(u - h)) / (2 * h)
+
+
+#: Relative speed step of the central second differences of coefficients that are not powers.
+CURVATURE_STEP = 1e-3
+
+
+def _coefficient_curvature(f: Coefficient, u: np.ndarray) -> np.ndarray:
+    """d^2 f/dU^2 at speeds ``u``: the coefficient's own ``curvature`` where it has one, else
+    central second differences, step CURVATURE_STEP max(|U|, 1 m/s) (error ~ step^2, rounding ~ eps / step^2)."""
+    exact = getattr(f, "curvature", None)
+    if exact is not None:
+        return exact(u)
+    h = CURVATURE_STEP * np.maximum(np.abs(u), 1.0)
+    return (f(u + h) - 2 * f(u) + f(u - h)) / (h * h)
 
 
 @dataclass
@@ -263,8 +313,11 @@ class SecondOrderSystem:
         return out
 
     def state_matrix(self) -> ParametricMatrix:
-        """First-order form x' = A(U) x, x = [q, q', z] (dimension 2 n + n_lag)."""
-        return ParametricMatrix(*self._state_form(np.linalg.inv(self.mass), identity=True), second_order=self.n)
+        """First-order form x' = A(U) x, x = [q, q', z] (dimension 2 n + n_lag), with no root growing
+        at rest (:func:`dissipative_at_rest`)."""
+        coefficients, matrices = self._state_form(np.linalg.inv(self.mass), identity=True)
+        matrices[0] += dissipative_at_rest(ParametricMatrix(coefficients, matrices).at(0.0))
+        return ParametricMatrix(coefficients, matrices, second_order=self.n)
 
     def state_derivative(self, change: "SecondOrderSystem") -> ParametricMatrix:
         """dA, the first-order change of :meth:`state_matrix` when this system's mass and blocks

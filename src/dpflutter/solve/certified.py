@@ -1,0 +1,405 @@
+"""The first onset of an instability, certified by counting: no growing root missed between speeds.
+
+One principle (docs/theory.md, sec. 6, "The certified onset"). At every speed the search evaluates,
+every eigenvalue of the state matrix A(U) is computed, each with its own rounding error, and the
+roots that grow beyond that error are counted, a real root one by one, a conjugate pair once.
+Before the first onset of a kind that count is zero at every evaluated speed, so the first
+evaluated speed where it is not zero closes a bracket of the onset. Between two evaluated speeds
+each root's damping r(U) = Re s(U) is bounded from its values, slopes r' and curvatures r'' at
+both ends (first- and second-order eigenvalue perturbation theory): with |r''| <= K on the
+interval,
+
+    r(u0 + d) <= min(r0 + r0' d + K d^2 / 2,  r1 - r1' (h - d) + K (h - d)^2 / 2),
+
+and an interval where that bound can reach the growth threshold is bisected, down to the speed
+tolerance. K is CURVATURE_SAFETY times the largest curvature seen at the ends, of the root
+itself and of the cubic Hermite interpolant through the end values and slopes: an interval over
+which the curvature grows beyond that (a hump far narrower than the interval, away from both
+ends) is not bounded; that, and humps narrower than the speed tolerance, is what the count does
+not guarantee.
+
+Rounding: each root has its own error bound, LAPACK's (:func:`rounding_errors`): the backward
+error of the balanced matrix times the root's condition number. A huge stand-in stiffness then
+raises the error of the roots it acts on, not that of the low roots.
+
+Roots above a frequency limit (the aerodynamic model's range of validity) are not counted: their
+growth is reported as outside the model, never as an onset. Nothing here knows about wings.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dpflutter.solve.assignment import assignment
+from dpflutter.solve.bracket import bracketed_root
+from dpflutter.solve.inverse import nearest_eigenpair, nearest_eigenvalue
+from dpflutter.solve.parametric import ParametricMatrix
+from dpflutter.solve.rounding import rounding_errors
+
+#: K, the curvature bound of a root's damping between two evaluated speeds, is this many times the
+#: largest curvature at the ends (the root's own and the Hermite interpolant's): room for the
+#: curvature to grow across the interval without the bound failing.
+CURVATURE_SAFETY = 2.0
+#: Speeds per batched eigen solve (memory: chunk x N^2 complex numbers).
+CHUNK = 32
+KINDS = ("flutter", "divergence")
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """Every eigenvalue of A(U) at one speed (m/s) with what the certification needs.
+
+    values (N,), 1/s; right (N, N): unit right eigenvectors (columns); left (N, N): rows y_i of
+    X^-1 (y_i A = s_i y_i, y_i x_i = 1); slopes, curvatures (N,): ds/dU (1/s per m/s) and
+    d^2s/dU^2 (1/s per (m/s)^2); errors (N,): each root's rounding error bound, 1/s.
+    """
+
+    speed: float
+    values: np.ndarray
+    right: np.ndarray
+    left: np.ndarray
+    slopes: np.ndarray
+    curvatures: np.ndarray
+    errors: np.ndarray
+
+    def growing(self, kind: str, limit: float) -> np.ndarray:
+        """Mask (N,) of the roots of ``kind`` ('flutter': complex, upper half; 'divergence': real)
+        that grow beyond their error, at or below the frequency ``limit`` (rad/s)."""
+        return self.of_kind(kind, limit) & (self.values.real > self.errors)
+
+    def of_kind(self, kind: str, limit: float) -> np.ndarray:
+        """Mask (N,) of the roots of ``kind`` within the frequency limit (rad/s)."""
+        real = self.real
+        if kind == "divergence":
+            return real
+        return ~real & (self.values.imag > 0) & (self.values.imag <= limit)
+
+    @property
+    def real(self) -> np.ndarray:
+        """Roots that cannot be told from real: |Im| <= sqrt(e |s|) + e, e the root's error (a real
+        double root splits into +-sqrt(e |s|) i under a perturbation e)."""
+        e = self.errors
+        return np.abs(self.values.imag) <= np.sqrt(e * np.abs(self.values)) + e
+
+    @property
+    def upper(self) -> np.ndarray:
+        """One root of each conjugate pair (Im > 0) and every real root."""
+        return self.real | (self.values.imag > 0)
+
+    def unit_left(self, i: int) -> np.ndarray:
+        """The unit left eigenvector y of root i in the convention y^H A = s y^H."""
+        y = np.conj(self.left[i])
+        return y / np.linalg.norm(y)
+
+
+def snapshots(matrix: ParametricMatrix, speeds: np.ndarray) -> list[Snapshot]:
+    """:class:`Snapshot` of ``matrix`` at each of ``speeds`` (m/s), batched LAPACK calls.
+
+    Slopes s_i' = y_i A' x_i and curvatures s_i'' = y_i A'' x_i + 2 sum_{j != i} (y_i A' x_j)(y_j A' x_i)
+    / (s_i - s_j) (Wilkinson, *The Algebraic Eigenvalue Problem*, 1965, sec. 2.8-2.10; second-order
+    perturbation), over the roots j the solve can tell from i; errors: :func:`rounding_errors`.
+    A root whose eigenvector matrix is singular (defective) gets infinite slope, curvature and error:
+    it is neither counted as growing nor trusted in a bound.
+    """
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    out = []
+    for start in range(0, speeds.size, CHUNK):
+        u = speeds[start : start + CHUNK]
+        a = matrix.at(u)
+        values, right = np.linalg.eig(a)
+        first, second = matrix.slope(u), matrix.curvature(u)
+        for k in range(u.size):
+            out.append(_snapshot(float(u[k]), a[k], values[k], right[k], first[k], second[k]))
+    return out
+
+
+def _snapshot(speed, a, values, right, first, second) -> Snapshot:
+    n = values.size
+    try:
+        left = np.linalg.inv(right)
+    except np.linalg.LinAlgError:
+        inf = np.full(n, np.inf)
+        return Snapshot(speed, values, right, np.full((n, n), np.nan, dtype=complex), inf, inf, inf)
+    errors = rounding_errors(a, right, left)
+    coupling = left @ first @ right  # P_ij = y_i A' x_j
+    slopes = np.diagonal(coupling).copy()
+    gaps = values[:, None] - values[None, :]
+    degenerate = np.abs(gaps) <= errors[:, None] + errors[None, :]  # roots the solve cannot tell apart
+    np.fill_diagonal(degenerate, False)
+    gaps[degenerate] = np.inf
+    np.fill_diagonal(gaps, np.inf)
+    curvatures = np.einsum("ij,ji->i", left @ second, right) + 2 * np.sum(coupling * coupling.T / gaps, axis=1)
+    if degenerate.any():
+        _degenerate(degenerate, slopes, curvatures)
+    return Snapshot(speed, values, right, left, slopes, curvatures, errors)
+
+
+def _degenerate(degenerate: np.ndarray, slopes: np.ndarray, curvatures: np.ndarray) -> None:
+    """Roots that the solve cannot tell apart (a cluster: identical strips' lag roots, identical
+    propellers at 0 m/s) have eigenvectors that are any basis of the cluster's space, so y_i A' x_i
+    is not the slope of any one branch (those are the eigenvalues of the cluster's block of
+    Y A' X: degenerate perturbation theory) and which branch continues which root is known only
+    from the next speed. Their slopes are left unknown (NaN: the bound takes the secant of the
+    matched roots) and their curvatures to the interpolant: in place."""
+    members = degenerate.any(axis=1)
+    slopes[members] = np.nan
+    curvatures[members] = 0.0
+
+
+@dataclass(frozen=True)
+class Onset:
+    """The first onset of one kind, located to the speed tolerance.
+
+    bracket: (u0, u1), m/s, with no root of the kind growing at u0 and ``root`` (1/s) growing at
+    u1; speed: its middle (within half the tolerance of the onset); vector, left: the root's unit
+    right and left state eigenvectors at u1 (left: y^H A = s y^H).
+    """
+
+    kind: str
+    bracket: tuple[float, float]
+    root: complex
+    vector: np.ndarray = field(repr=False)
+    left: np.ndarray = field(repr=False)
+
+    @property
+    def speed(self) -> float:
+        return 0.5 * (self.bracket[0] + self.bracket[1])
+
+    @property
+    def frequency_hz(self) -> float:
+        return 0.0 if self.kind == "divergence" else abs(self.root.imag) / (2 * np.pi)
+
+
+@dataclass(frozen=True)
+class Outside:
+    """A root above the frequency limit that grows at ``speed`` (m/s): outside the aerodynamic model."""
+
+    speed: float
+    frequency_hz: float
+
+
+@dataclass
+class Certified:
+    """The first flutter and divergence onsets (None: none up to the top speed), the growth seen
+    beyond the frequency limit (the lowest), and every snapshot evaluated, by speed (m/s)."""
+
+    flutter: Onset | None
+    divergence: Onset | None
+    outside: Outside | None
+    evaluated: dict[float, Snapshot]
+
+    @property
+    def first(self) -> Onset | None:
+        found = [o for o in (self.flutter, self.divergence) if o is not None]
+        return min(found, key=lambda o: o.speed) if found else None
+
+
+class CertifiedSearch:
+    """The certified first onsets of ``matrix`` over ``grid`` (m/s, ascending, from 0).
+
+    tolerance: the speed tolerance, m/s (the width to which onsets are bracketed and below which
+    an interval is not bisected further); limit: the frequency limit, rad/s (inf: none).
+    known: snapshots already evaluated, by speed.
+    """
+
+    def __init__(self, matrix: ParametricMatrix, grid: np.ndarray, tolerance: float, limit: float = np.inf,
+                 known: dict[float, Snapshot] | None = None):
+        self.matrix, self.tolerance, self.limit = matrix, float(tolerance), float(limit)
+        self.grid = np.asarray(grid, dtype=float)
+        self.evaluated: dict[float, Snapshot] = dict(known or {})
+        self._at_many(self.grid)
+
+    def _at_many(self, speeds: np.ndarray) -> None:
+        missing = np.array([u for u in speeds if float(u) not in self.evaluated])
+        if missing.size:
+            for s in snapshots(self.matrix, missing):
+                self.evaluated[s.speed] = s
+
+    def at(self, speed: float) -> Snapshot:
+        speed = float(speed)
+        if speed not in self.evaluated:
+            self.evaluated[speed] = snapshots(self.matrix, np.array([speed]))[0]
+        return self.evaluated[speed]
+
+    def run(self) -> Certified:
+        """Both kinds' first onsets, and the lowest growth beyond the frequency limit."""
+        onsets = {kind: self.first(kind) for kind in KINDS}
+        return Certified(onsets["flutter"], onsets["divergence"], self.outside(), self.evaluated)
+
+    def first(self, kind: str) -> Onset | None:
+        """The first onset of ``kind`` over the grid, bracketed to the tolerance (module docstring)."""
+        if self.at(self.grid[0]).growing(kind, self.limit).any():
+            return self._onset(kind, self.grid[0], self.grid[0])
+        for u0, u1 in zip(self.grid[:-1], self.grid[1:]):
+            found = self._visit(kind, float(u0), float(u1))
+            if found is not None:
+                return found
+        return None
+
+    def _visit(self, kind: str, u0: float, u1: float) -> Onset | None:
+        """The first onset of ``kind`` in (u0, u1], where none grows at u0; None if the count and
+        the damping bounds show none."""
+        end = self.at(u1)
+        wide = u1 - u0 > self.tolerance
+        if end.growing(kind, self.limit).any():
+            if not wide:
+                return self._onset(kind, u0, u1)
+            located = self._located(kind, u0, u1)
+            if located is not None:
+                return located
+        elif not (wide and self.suspect(kind, u0, u1)):
+            return None
+        middle = 0.5 * (u0 + u1)
+        return self._visit(kind, u0, middle) or self._visit(kind, middle, u1)
+
+    def _located(self, kind: str, u0: float, u1: float) -> Onset | None:
+        """The onset in (u0, u1] by Brent's method on the damping of the roots that grow at u1, where
+        the bounds allow it: each is of ``kind`` at both ends and its damping rises monotonically
+        across the interval (its slope stays positive within the curvature bound), and no other
+        root's damping bound reaches growth inside; the lowest of their crossings. Else None: the
+        caller bisects."""
+        a, b = self.at(u0), self.at(u1)
+        growing = np.flatnonzero(b.growing(kind, self.limit))
+        bounds = Bounds(a, b, kind, self.limit)
+        at = np.flatnonzero(np.isin(bounds.right, growing))
+        h = u1 - u0
+        rising = np.minimum(bounds.slopes0[at], bounds.slopes1[at]) - bounds.curvature[at] * h
+        if (at.size != growing.size or not a.of_kind(kind, self.limit)[bounds.left[at]].all() or np.any(rising <= 0)
+                or np.any(np.delete(bounds.paired, at) > 0) or np.any(bounds.lone > 0)):
+            return None
+        found = [self._crossing(kind, a, b, bounds.left[m], bounds.right[m], bounds.threshold[m]) for m in at]
+        if any(f is None for f in found):
+            return None
+        return min(found, key=lambda onset: onset.speed)
+
+    def _crossing(self, kind: str, a: Snapshot, b: Snapshot, i: int, j: int, threshold: float) -> Onset | None:
+        """Where root i of ``a`` (root j of ``b``) crosses zero damping, by Brent's method on its
+        damping followed by inverse iteration (one LU a speed); None where inverse iteration loses it."""
+        u0, u1 = a.speed, b.speed
+        r0, r1 = a.values[i], b.values[j]
+        matrix, start = self.matrix, a.right[:, i]
+
+        def root_at(u: float) -> complex:
+            found = nearest_eigenvalue(matrix.at(u), r0 + (r1 - r0) * (u - u0) / (u1 - u0), start, threshold)
+            if found is None:
+                raise _Lost
+            return found[0]
+
+        try:
+            speed = bracketed_root(lambda u: root_at(u).real, u0, u1, 0.25 * self.tolerance, r0.real, r1.real) \
+                if r0.real < 0 else u0
+            pair = nearest_eigenpair(matrix.at(speed), root_at(speed), start)
+        except _Lost:
+            return None
+        if pair is None:
+            return None
+        half = 0.5 * self.tolerance
+        return Onset(kind, (max(u0, speed - half), min(u1, speed + half)), complex(pair[0]), pair[1], pair[2])
+
+    def _onset(self, kind: str, u0: float, u1: float) -> Onset:
+        end = self.at(u1)
+        growing = np.flatnonzero(end.growing(kind, self.limit))
+        i = growing[np.argmax(end.values.real[growing] / np.abs(end.values[growing]))]
+        right = end.right[:, i] / np.linalg.norm(end.right[:, i])
+        return Onset(kind, (u0, u1), complex(end.values[i]), right, end.unit_left(i))
+
+    def suspect(self, kind: str, u0: float, u1: float) -> bool:
+        """Whether a root of ``kind`` may grow somewhere inside (u0, u1) by the damping bound."""
+        return Bounds(self.at(u0), self.at(u1), kind, self.limit).any()
+
+    def outside(self) -> Outside | None:
+        """The lowest evaluated speed at which a complex root above the frequency limit grows."""
+        if not np.isfinite(self.limit):
+            return None
+        for speed in sorted(self.evaluated):
+            s = self.evaluated[speed]
+            beyond = ~s.real & (s.values.imag > self.limit) & (s.values.real > s.errors)
+            if beyond.any():
+                return Outside(speed, float(s.values.imag[beyond].min()) / (2 * np.pi))
+        return None
+
+
+def match(a: Snapshot, b: Snapshot) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (i, j) pairing the upper roots of ``a`` with those of ``b``: least-cost assignment
+    on the distance of b's roots from a's first-order prediction s + s' h."""
+    ia, ib = np.flatnonzero(a.upper), np.flatnonzero(b.upper)
+    h = b.speed - a.speed
+    slopes = np.where(np.isfinite(a.slopes[ia]), a.slopes[ia], 0.0)
+    predicted = a.values[ia] + slopes * h
+    rows, cols = assignment(np.abs(predicted[:, None] - b.values[ib][None, :]))
+    return ia[rows], ib[cols]
+
+
+class Bounds:
+    """For each root of ``kind`` at either end of the interval a.speed..b.speed: the most its
+    damping Re s can exceed its growth threshold inside the interval (1/s; > 0: it may grow there).
+
+    Matched roots (:func:`match`; ``left``, ``right``: their indices at a and b) are bounded by the
+    two one-sided quadratic bounds of the module docstring (``paired``, with their ``threshold``,
+    end slopes of the damping and curvature bound K); a root left unmatched (a pair meeting or
+    leaving the real axis inside) by its own end's bound alone, over the whole interval (``lone``).
+    A defective root (infinite slope) is unbounded.
+    """
+
+    def __init__(self, a: Snapshot, b: Snapshot, kind: str, limit: float):
+        h = b.speed - a.speed
+        i, j = match(a, b)
+        relevant = a.of_kind(kind, limit)[i] | b.of_kind(kind, limit)[j]
+        self.left, self.right = i, j = i[relevant], j[relevant]
+        r0, r1 = a.values.real[i], b.values.real[j]
+        secant = (r1 - r0) / h
+        # the slopes of a degenerate root (NaN) are taken as the secant's
+        self.slopes0 = d0 = np.where(np.isnan(a.slopes.real[i]), secant, a.slopes.real[i])
+        self.slopes1 = d1 = np.where(np.isnan(b.slopes.real[j]), secant, b.slopes.real[j])
+        # curvature of the cubic Hermite interpolant at both ends, and of the root itself
+        hermite0 = (6 * secant - 4 * d0 - 2 * d1) / h
+        hermite1 = (-6 * secant + 2 * d0 + 4 * d1) / h
+        self.curvature = k = CURVATURE_SAFETY * np.max(
+            np.abs([a.curvatures.real[i], b.curvatures.real[j], hermite0, hermite1]), axis=0)
+        self.threshold = np.maximum(a.errors[i], b.errors[j])
+        self.paired = _finite(_two_sided(r0, r1, d0, d1, k, h) - self.threshold)
+        self.lone = _finite(np.concatenate([
+            _one_sided(s, np.setdiff1d(np.flatnonzero(s.of_kind(kind, limit)), used), h)
+            for s, used in ((a, i), (b, j))]))
+
+    def any(self) -> bool:
+        """Whether any root may grow inside."""
+        return bool(np.any(self.paired > 0) or np.any(self.lone > 0))
+
+
+def _finite(bounds: np.ndarray) -> np.ndarray:
+    """NaN bounds (a defective root's) are unbounded: inf."""
+    return np.where(np.isnan(bounds), np.inf, bounds)
+
+
+class _Lost(Exception):
+    """Inverse iteration did not settle on the root being located."""
+
+
+def _two_sided(r0, r1, d0, d1, k, h) -> np.ndarray:
+    """max over d in [0, h] of min(P0(d), P1(d)), P0 = r0 + d0 d + k d^2/2, P1 = r1 - d1 (h - d) + k (h - d)^2/2.
+
+    Both are convex in d and P0 - P1 is linear in d, so the maximum of their minimum is at an end
+    or where they cross (an exact maximum, no sampling)."""
+    def p0(d):
+        return r0 + d0 * d + 0.5 * k * d * d
+
+    def p1(d):
+        return r1 - d1 * (h - d) + 0.5 * k * (h - d) ** 2
+
+    ends = np.maximum(np.minimum(p0(0.0), p1(0.0)), np.minimum(p0(h), p1(h)))
+    # P0 - P1 = c + m d
+    c = r0 - r1 + d1 * h - 0.5 * k * h * h
+    m = d0 - d1 + k * h
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = np.clip(np.where(m != 0, -c / m, 0.0), 0.0, h)
+    return np.maximum(ends, np.minimum(p0(cross), p1(cross)))
+
+
+def _one_sided(s: Snapshot, index: np.ndarray, h: float) -> np.ndarray:
+    """The bound of roots ``index`` of ``s`` over an interval of length h from their own end only:
+    r + |r'| h + CURVATURE_SAFETY |r''| h^2 / 2 less the threshold (forward or backward alike)."""
+    r = s.values.real[index]
+    return r + np.abs(s.slopes.real[index]) * h + 0.5 * CURVATURE_SAFETY * np.abs(s.curvatures.real[index]) * h * h - s.errors[index]
