@@ -62,10 +62,10 @@ def one_element(elements=1):
 
 def test_the_one_element_model_is_never_called_stable():
     # As discretised (1 element) a mode grows from 0+ m/s: the model is unstable at the lowest
-    # speed, reported at 0 m/s with the warning that names the discretisation.
+    # speed, reported within the speed tolerance of 0 m/s with the warning that names the discretisation.
     result = analyze(one_element())
     assert result.critical_speed is not None and result.critical_speed <= 0.01
-    assert any("artefact of the discretisation" in w for w in result.warnings)
+    assert any("grows from 0+ m/s" in w and "discretisation" in w for w in result.warnings)
 
 
 def test_the_one_element_growth_is_the_discretisation_and_its_physics_is_torsional():
@@ -75,7 +75,8 @@ def test_the_one_element_growth_is_the_discretisation_and_its_physics_is_torsion
     # growth at all below 1 m/s: the 1-element growth from 0+ is the non-symmetric element's
     # (aerodynamic damping is dissipative at V -> 0), not the physics. (Four elements have an
     # artefact of their own: a pair of near-coincident 11th and 12th chordwise bending modes at
-    # 21 Hz grows in vacuo, g = 9e-3, which both paths report at 0 m/s once 40 modes are tracked.)
+    # 21 Hz that grows at rest, g = 9e-3, as assembled; the state matrix at rest has that growth
+    # removed in its eigenbasis, so four elements show the physics too, on both paths.)
     w = ONE_ELEMENT["wing"]
     e = (w["elastic_axis"] - w["aerodynamic_center"]) * w["chord"]
     q_d = (np.pi / (2 * w["semi_span"])) ** 2 * 1049.98 / (2 * np.pi * w["chord"] * e)
@@ -88,32 +89,26 @@ def test_the_one_element_growth_is_the_discretisation_and_its_physics_is_torsion
         assert result.critical_type == "flutter" and 0.9 * exact < result.critical_speed < result.divergence.speed
         assert not any(c.onset and c.speed < 1.0 for c in result.crossings)
         assert not any("discretisation" in w for w in result.warnings)
-    four = analyze(one_element(4))  # the full sweep widens until nothing grows unseen, as the search does
-    assert four.critical_speed == critical_speeds(one_element(4))["critical_speed"] == 0.0
-    assert any("grows already at 0 m/s" in w for w in four.warnings) and four.basis.tracked[-1] == 40
+    four = analyze(one_element(4))
+    assert four.critical_speed == critical_speeds(one_element(4))["critical_speed"]
+    assert four.critical_type == "flutter" and 0.9 * exact < four.critical_speed < four.divergence.speed
+    assert not any(c.onset and c.speed < 1.0 for c in four.crossings)
 
 
 def test_a_growing_mode_beyond_the_tracked_ones_is_not_hidden():
     """Goland's flutter mode is its first torsion (11.0 Hz at the onset, 137.3 m/s). Tracking only
-    the first mode (first bending), a sweep finds no instability, but the growing roots of the
-    whole spectrum show one more from 137-138 m/s: the sweep warns that the model is not shown to
-    be stable, and the analysis tracks more modes until none grows unseen below the critical speed,
-    which is then the default's. The default (10 modes) needs no more."""
+    the first mode (first bending), the tracked root never grows; the certified search counts every
+    root of the spectrum, tracked or not, so the sweep alone and the analysis both report the
+    flutter at the default's speed, the same number."""
     data = load_model(GOLAND).model_dump(mode="json")
     data["analysis"]["tracked_modes"] = 1
     narrow = Model.model_validate(data)
-    swept = solve(Problem(narrow, "coupled"))  # the sweep alone, the model's own tracked modes
-    assert swept.critical_speed is None
-    hidden = [w for w in swept.warnings if "beyond the 1 tracked mode " in w]
-    assert len(hidden) == 1 and "between 137 and 138 m/s" in hidden[0] and "(11.02 Hz)" in hidden[0], swept.warnings
-    assert "not shown to be stable" in hidden[0]
     default = analyze(load_model(GOLAND))
     assert abs(default.critical_speed - 137.29) < 0.01
-    assert not any("beyond the" in w for w in default.warnings) and default.basis.tracked == ()
-    widened = analyze(narrow)
-    assert widened.critical_type == "flutter" and abs(widened.critical_speed - default.critical_speed) <= 0.02
-    assert widened.basis.tracked[0] == 1 and widened.basis.tracked[-1] > 1
-    assert any("raised from 1" in w for w in widened.warnings)
+    for answer in (solve(Problem(narrow, "coupled")), analyze(narrow)):
+        assert answer.critical_type == "flutter"
+        assert abs(answer.critical_speed - default.critical_speed) <= 0.01
+        assert answer.flutter.frequency_hz == pytest.approx(11.04, abs=0.01)
 
 
 def test_six_propellers_whose_lowest_roots_are_mount_modes_show_their_torsion_flutter():

@@ -31,6 +31,7 @@ from dpflutter.analysis import Problem, analyze, solve
 from dpflutter.coupling.system import build_system
 from dpflutter.errors import DpflutterError
 from dpflutter.model.load import load_model, model_from_data, parse_text
+from dpflutter.solve.certified import snapshots
 from dpflutter.solve.tracking import eigenvalues
 from dpflutter.structure.assembly import WingStructure
 from dpflutter.structure.modes import natural_modes
@@ -75,44 +76,40 @@ def test_in_vacuo_roots_of_the_example_have_zero_damping():
 
 
 @pytest.mark.parametrize("data", cases("in_vacuo_damping"))
-def test_in_vacuo_growth_is_rounding_or_reported(data):
-    # What is guaranteed (issue 10): in vacuo, with no mount damping, the system is conservative
-    # (or gyroscopic) but for the non-symmetric finite-volume element, whose nearly coincident
-    # modes can become a complex pair. So every oscillatory in-vacuo root has |Re| within the
-    # rounding level of its solve (eps ||A||_F, solve/parametric.py), or the analysis in vacuo
-    # reports the growing one as an instability at 0 m/s with the warning that names it.
+def test_no_root_grows_in_vacuo(data):
+    # Truth: in vacuo, with no mount damping, the system is conservative (or gyroscopic): no root
+    # grows. The finite-volume element is not variational, and its nearly coincident modes could
+    # become a growing complex pair; the state matrix at rest has that growth removed in its own
+    # eigenbasis (solve/parametric.py, dissipative_at_rest). So every root at 0 m/s has Re within
+    # its own rounding error bound (LAPACK's, solve/rounding.py), and no onset is reported at 0 m/s.
     model = load(data)
     in_vacuo = {"density": 1e-300, "altitude": None, "compressibility": "incompressible", "speed_of_sound": None}
     vacuum = model.model_copy(update={"flight": model.flight.model_copy(update=in_vacuo)})
     problem = Problem(vacuum)
-    rounding = problem.matrix.rounding(0.0)
-    roots = problem.start.roots
-    growing = np.flatnonzero(roots.real > rounding)
-    count("numerics: in-vacuo damping zero", "refused" if growing.size else "accepted")
-    assert np.all(np.abs(roots.real) <= rounding) or growing.size
-    if growing.size:
-        result = solve(problem, np.array([1.0, 2.0]))
-        reported = {c.mode for c in result.crossings if c.kind == "flutter" and c.onset and c.speed == 0.0}
-        assert set(growing) <= reported
-        assert all(any(w.startswith(f"mode {k + 1} ") and "grows already at 0 m/s" in w for w in result.warnings)
-                   for k in growing)
+    at_rest = snapshots(problem.matrix, np.array([0.0]))[0]
+    growing = at_rest.values.real > at_rest.errors
+    count("numerics: in-vacuo damping zero", "refused" if growing.any() else "accepted")
+    assert not growing.any(), at_rest.values[growing]
+    result = solve(problem, np.array([1.0, 2.0]))
+    assert not [c for c in result.crossings if c.onset and c.speed == 0.0]
 
 
 @pytest.mark.parametrize("data", cases("zero_speed"))
 def test_no_instability_is_reported_at_zero_speed(data):
     # Truth: at V -> 0 there is no aerodynamic energy input, so no instability of the physics
-    # starts in [0, 0.1] m/s. The non-symmetric finite-volume element can still make a mode grow
-    # at 0 m/s (a complex pair in vacuo) or from 0+ (left and right eigenvectors differ): such an
-    # instability must be reported (the model is then unstable at the lowest speed and is never
-    # called stable) and named in a warning as the discretisation's.
+    # starts in [0, 0.1] m/s. At rest no root grows (dissipative_at_rest); from 0+ the left and
+    # right eigenvectors of the non-symmetric finite-volume element can still differ enough for the
+    # first aerodynamic terms to make a mode grow: such an instability must be reported (the model
+    # is then unstable at the lowest speed and is never called stable) and named in a warning as
+    # the discretisation's, never called an instability at rest.
     model = load(data)
     result = analyze(model, "coupled", speeds=np.array([1e-3, 1e-2, 0.1]))
     early = [c for c in result.crossings if c.onset and c.speed <= 0.1]
-    explained = [c for c in early if c.kind == "flutter" and any(
-        w.startswith(f"mode {c.mode + 1} ") and "artefact of the discretisation" in w for w in result.warnings)]
     count("numerics: nothing reported at V -> 0", "refused" if early else "accepted")
-    assert early == explained, early
+    assert not [c for c in early if c.speed == 0.0]
     if early:
+        assert all(c.kind == "flutter" for c in early)
+        assert any("grows from 0+ m/s" in w and "discretisation" in w for w in result.warnings)
         assert result.critical_speed <= 0.1
 
 

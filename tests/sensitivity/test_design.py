@@ -1,5 +1,6 @@
 """Design sensitivities against central differences of the whole analysis (issue 11's acceptance)."""
 
+import copy
 import json
 
 import numpy as np
@@ -11,6 +12,7 @@ import dpflutter
 from dpflutter.analysis import critical_speeds
 from dpflutter.cli.app import cli
 from dpflutter.errors import StudyError
+from dpflutter.model.schema import Model
 from dpflutter.sensitivity.onsets import Onset, OnsetSlope, combine
 from dpflutter.studies.paths import with_values
 
@@ -197,18 +199,25 @@ def test_semi_span_of_a_wing_with_rigid_components():
         assert abs(s.derivative(path, key) - numeric) <= 0.01 * abs(numeric), (key, numeric)
 
 
-def test_an_onset_located_at_zero_has_no_derivative():
+def test_an_onset_at_zero_speed_is_not_reported_where_nothing_grows_at_rest():
     """Regression (benchmarks/sensitivities_vs_differences.py --seed 9 --modified-strip, variant 35):
-    a root of a Goland variant grows from 0 m/s. At its 1e-6 m/s tolerance the search puts the onset
-    at 1.1e-4 m/s, where Re s exceeds the rounding level, so the rule "an instability at 0 m/s has
-    no derivative" (onset speed <= tolerance) missed it and a derivative of that rounding offset
-    was reported (3e-12 against central differences' 1.3e-3 m/s per unit). Located on Re s = 0, the
-    onset is at 2e-14 m/s: no derivative, and the warning says why."""
+    a root of this Goland variant grew from 0 m/s as assembled, the non-symmetric element's
+    artefact, and the flutter speed was reported at 0 m/s. The state matrix at rest has that growth
+    removed (no root grows at rest), so the flutter is the physics', away from 0, and it has a
+    derivative that agrees with central differences of the critical speeds."""
     model = dpflutter.load_model("tests/data/sensitivity/goland_onset_at_zero.yaml")
-    assert 0 < critical_speeds(model)["flutter_speed"] < 1e-3
+    speed = critical_speeds(model)["flutter_speed"]
+    assert speed > 100.0
     s = dpflutter.sensitivities(model, ["wing.elastic_axis"])
-    assert s.derivative("wing.elastic_axis", "flutter_speed") is None
-    assert any("flutter at 0 m/s" in w and "no derivative" in w for w in s.warnings)
+    slope = s.derivative("wing.elastic_axis", "flutter_speed")
+    step = 1e-4
+    data = model.model_dump(mode="json")
+    speeds = []
+    for sign in (1, -1):
+        changed = copy.deepcopy(data)
+        changed["wing"]["elastic_axis"] += sign * step
+        speeds.append(critical_speeds(Model.model_validate(changed))["flutter_speed"])
+    assert slope == pytest.approx((speeds[0] - speeds[1]) / (2 * step), rel=1e-2)
 
 
 def test_a_refused_field_stops_the_call_or_is_left_out_when_asked(refuse_field):

@@ -124,22 +124,3 @@ def test_known_spectra_are_taken_and_only_the_other_speeds_solved(monkeypatch):
         np.testing.assert_array_equal(a.vectors, b.vectors)
 
 
-def test_untracked_growth_is_found_where_a_root_beyond_the_tracked_ones_starts_to_grow():
-    """Three uncoupled oscillators, the highest (5 rad/s) losing damping with speed: zeta =
-    0.021 - 0.004 U crosses zero at U = 5.25. Tracking only the lower two, the growth of the
-    third is reported in the grid interval holding 5.25 m/s, at its frequency; tracking all three, none."""
-    from dpflutter.solve.critical import untracked_growth
-
-    matrix = oscillators([oscillator(1.0, 0.0, 0.02, 0.0), oscillator(2.0, 0.0, 0.02, 0.001),
-                          oscillator(5.0, 0.0, 0.021, -0.004)])
-    speeds = np.linspace(0.0, 8.0, 17)
-    every = eigenvalues(matrix, speeds)
-    start = every[0][every[0].imag > 0]
-    start = start[np.argsort(start.imag)]
-    rounding = matrix.rounding(speeds)
-    lower = track(matrix, speeds, start[:2]).roots
-    found = untracked_growth(speeds, every, lower, rounding)
-    assert found is not None
-    assert found.speeds == (5.0, 5.5)
-    assert abs(found.frequency_hz - 5.0 / (2 * np.pi)) < 1e-3
-    assert untracked_growth(speeds, every, track(matrix, speeds, start).roots, rounding) is None

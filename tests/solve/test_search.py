@@ -34,7 +34,7 @@ def searched():
     roots0 = eigenvalues(matrix, np.array([0.0]))[0]
     start = upper_half(roots0)
     start = start[start.imag > 0]
-    return matrix, speeds, first_onsets(matrix, speeds, roots0, start, None, TOLERANCE)
+    return matrix, speeds, first_onsets(matrix, speeds, start, None, TOLERANCE)
 
 
 def test_coarse_grid_keeps_ends():
@@ -44,7 +44,7 @@ def test_coarse_grid_keeps_ends():
 
 
 def test_flutter_onset_is_exact_within_tolerance(searched):
-    _, _, (_, _, onsets) = searched
+    _, _, (_, _, onsets, _) = searched
     flutter = [c for c in onsets if c.kind == "flutter"]
     assert len(flutter) == 1 and flutter[0].onset
     assert abs(flutter[0].speed - C0 / C1) <= TOLERANCE
@@ -52,7 +52,7 @@ def test_flutter_onset_is_exact_within_tolerance(searched):
 
 
 def test_divergence_onset_is_exact_within_tolerance(searched):
-    _, _, (_, _, onsets) = searched
+    _, _, (_, _, onsets, _) = searched
     divergence = [c for c in onsets if c.kind == "divergence"]
     assert len(divergence) == 1 and divergence[0].onset
     assert abs(divergence[0].speed - np.sqrt(K0 / K1)) <= TOLERANCE
@@ -60,7 +60,7 @@ def test_divergence_onset_is_exact_within_tolerance(searched):
 
 def test_search_agrees_with_the_full_grid(searched):
     """Same onsets as tracking every speed of the grid and refining every crossing."""
-    matrix, speeds, (_, _, onsets) = searched
+    matrix, speeds, (_, _, onsets, _) = searched
     grid = speeds
     roots = eigenvalues(matrix, grid)
     start = upper_half(roots[0])
@@ -76,8 +76,8 @@ def test_a_hump_inside_one_coarse_interval_is_found():
     # zeta(U) = c (U - 44)(U - 50), omega = 10 rad/s: unstable exactly from 44 to 50 m/s, inside the
     # coarse interval 40-60 m/s of a 2 m/s grid (every 10th speed), whose ends are both stable: no
     # sign change on the coarse grid. Truth: onset at 44 m/s, as the full sweep on the grid sees it.
-    # Re(root) = -zeta omega is a quadratic in U, which the Hermite interpolant reproduces exactly;
-    # a second, stable oscillator keeps the tracking honest.
+    # Re(root) = -zeta omega is a quadratic in U: its curvature is known at both ends, and the
+    # damping bound sends the search into the interval; a second, stable oscillator is counted too.
     c, omega = 1e-4, 10.0
     damping = [2 * omega * c * 44.0 * 50.0, -2 * omega * c * 94.0, 2 * omega * c]
     s = SecondOrderSystem(np.eye(2), 0, ["x", "y"])
@@ -89,7 +89,7 @@ def test_a_hump_inside_one_coarse_interval_is_found():
     roots0 = eigenvalues(matrix, np.array([0.0]))[0]
     start = upper_half(roots0)
     start = start[start.imag > 0]
-    grid, tracked, onsets = first_onsets(matrix, speeds, roots0, start, None, TOLERANCE)
+    grid, tracked, onsets, _ = first_onsets(matrix, speeds, start, None, TOLERANCE)
     assert 40.0 in grid and 60.0 in grid and not np.any((grid > 40.0) & (grid < 60.0))
     assert np.all(tracked.roots[[2, 3]].real < 0)  # stable at both ends of the coarse interval
     flutter = [c for c in onsets if c.kind == "flutter"]
@@ -115,7 +115,7 @@ def test_a_defective_root_on_the_coarse_grid_leaves_the_search_working():
     speeds = np.linspace(0.0, 200.0, 101)
     roots0 = eigenvalues(matrix, np.array([1.0]))[0]  # start just off the double root
     start = upper_half(roots0)[:1]
-    _, _, onsets = first_onsets(matrix, speeds, roots0, start, None, TOLERANCE)
+    _, _, onsets, _ = first_onsets(matrix, speeds, start, None, TOLERANCE)
     flutter = [c for c in onsets if c.kind == "flutter"]
     assert len(flutter) == 1 and abs(flutter[0].speed - 100.0) <= TOLERANCE
 

@@ -116,8 +116,9 @@ class Problem:
 
     @cached_property
     def full_matrix(self) -> ParametricMatrix:
-        """State matrix of the full (unreduced) system."""
-        return self.system.state_matrix()
+        """State matrix of the full (unreduced) system, with no root growing at rest
+        (:meth:`~dpflutter.solve.parametric.ParametricMatrix.dissipative_at_rest`)."""
+        return self.system.state_matrix().dissipative_at_rest()
 
     @cached_property
     def solver_system(self) -> SecondOrderSystem:
@@ -140,8 +141,8 @@ class Problem:
 
     @cached_property
     def matrix(self) -> ParametricMatrix:
-        """State matrix the solvers use (of :attr:`solver_system`)."""
-        return self.full_matrix if self.solver_system is self.system else self.solver_system.state_matrix()
+        """State matrix the solvers use (of :attr:`solver_system`), with no root growing at rest."""
+        return self.full_matrix if self.solver_system is self.system else self.solver_system.state_matrix().dissipative_at_rest()
 
     @cached_property
     def vacuum_modes(self) -> Modes:

@@ -97,15 +97,16 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
 def certified_first(found: list[Crossing], certified: Certified, grid: np.ndarray, tracked, limit: float,
                     tolerance: float) -> list[Crossing]:
     """The sweep's crossings with the certified first onsets in charge: of each kind, the crossings
-    below its certified first onset (less the tolerance) are dropped, the certified onset is added
-    unless the sweep has it within the tolerance, and flutter crossings above the frequency limit
-    (rad/s) are dropped (outside the aerodynamic model)."""
+    below its certified first onset and the sweep's onsets within the tolerance of it give way to
+    the certified onset (so that every command gives the same number), and flutter crossings above
+    the frequency limit (rad/s) are dropped (outside the aerodynamic model)."""
     found = [c for c in found if not (c.kind == "flutter" and 2 * np.pi * c.frequency_hz > limit)]
     for kind in ("flutter", "divergence"):
         onset = getattr(certified, kind)
         first = onset.speed if onset is not None else np.inf
-        found = [c for c in found if c.kind != kind or c.speed >= first - tolerance]
-        if onset is not None and not any(c.kind == kind and c.onset and abs(c.speed - first) <= tolerance for c in found):
+        # the sweep's own view of the first onset (within the tolerance) and anything below it give way
+        found = [c for c in found if c.kind != kind or c.speed > first + tolerance or (c.speed >= first and not c.onset)]
+        if onset is not None:
             found.append(crossing(onset, grid, tracked))
     return sorted(found, key=lambda c: c.speed)
 

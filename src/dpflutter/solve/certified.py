@@ -32,7 +32,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dpflutter.solve.assignment import assignment
 from dpflutter.solve.bracket import bracketed_root
 from dpflutter.solve.inverse import nearest_eigenpair, nearest_eigenvalue
 from dpflutter.solve.parametric import ParametricMatrix
@@ -287,9 +286,11 @@ class CertifiedSearch:
                 raise _Lost
             return found[0]
 
+        # zero damping, or where growth becomes certain for a root that is neutral within its error at u0
+        level = 0.0 if r0.real < 0 else threshold
         try:
-            speed = bracketed_root(lambda u: root_at(u).real, u0, u1, 0.25 * self.tolerance, r0.real, r1.real) \
-                if r0.real < 0 else u0
+            speed = bracketed_root(lambda u: root_at(u).real - level, u0, u1, 0.25 * self.tolerance,
+                                   r0.real - level, r1.real - level)
             pair = nearest_eigenpair(matrix.at(speed), root_at(speed), start)
         except _Lost:
             return None
@@ -322,14 +323,35 @@ class CertifiedSearch:
 
 
 def match(a: Snapshot, b: Snapshot) -> tuple[np.ndarray, np.ndarray]:
-    """Indices (i, j) pairing the upper roots of ``a`` with those of ``b``: least-cost assignment
-    on the distance of b's roots from a's first-order prediction s + s' h."""
+    """Indices (i, j) pairing the upper roots of ``a`` with those of ``b``, greedily by the distance of
+    b's roots from a's first-order prediction s + s' h (nearest pairs first). A wrong pair only costs
+    a bisection: its values and slopes disagree, so its curvature bound is large."""
     ia, ib = np.flatnonzero(a.upper), np.flatnonzero(b.upper)
     h = b.speed - a.speed
     slopes = np.where(np.isfinite(a.slopes[ia]), a.slopes[ia], 0.0)
-    predicted = a.values[ia] + slopes * h
-    rows, cols = assignment(np.abs(predicted[:, None] - b.values[ib][None, :]))
+    cost = np.abs((a.values[ia] + slopes * h)[:, None] - b.values[ib][None, :])
+    rows, cols = _greedy(cost)
     return ia[rows], ib[cols]
+
+
+def _greedy(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows and columns of a greedy matching of the (r, c) ``cost``: pairs taken cheapest first,
+    each row and column once, until min(r, c) pairs are made."""
+    best = np.argmin(cost, axis=1) if cost.shape[0] <= cost.shape[1] else None
+    if best is not None and np.unique(best).size == best.size:  # the usual case: no row wants another's column
+        return np.arange(cost.shape[0]), best
+    rows, cols = np.unravel_index(np.argsort(cost, axis=None), cost.shape)
+    used_rows, used_cols, pairs = set(), set(), []
+    for r, c in zip(rows.tolist(), cols.tolist()):
+        if r not in used_rows and c not in used_cols:
+            used_rows.add(r)
+            used_cols.add(c)
+            pairs.append((r, c))
+            if len(pairs) == min(cost.shape):
+                break
+    pairs.sort()
+    index = np.array(pairs, dtype=np.intp).reshape(-1, 2)
+    return index[:, 0], index[:, 1]
 
 
 class Bounds:

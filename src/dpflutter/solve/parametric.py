@@ -126,6 +126,18 @@ class ParametricMatrix:
         :class:`Power` coefficients, central second differences of the others (step CURVATURE_STEP)."""
         return self._combined(speeds, _coefficient_curvature)
 
+    def dissipative_at_rest(self) -> "ParametricMatrix":
+        """This matrix with :func:`dissipative_at_rest`'s change of A(0) added to its constant term
+        (the first coefficient is U^0 in every matrix :class:`SecondOrderSystem` builds); itself when none grows."""
+        change = dissipative_at_rest(self.at(0.0))
+        if not change.any():
+            return self
+        if self.coefficients[0] != Power(0):
+            raise ValueError("the first coefficient is not U^0: no constant term to correct")
+        matrices = self.matrices.copy()
+        matrices[0] += change
+        return ParametricMatrix(self.coefficients, matrices, self.second_order)
+
     def project(self, left: np.ndarray, right: np.ndarray) -> "ParametricMatrix":
         """The parametric matrix left @ A(U) @ right (for reduced bases)."""
         return ParametricMatrix(self.coefficients, left @ self.matrices @ right)
@@ -313,11 +325,8 @@ class SecondOrderSystem:
         return out
 
     def state_matrix(self) -> ParametricMatrix:
-        """First-order form x' = A(U) x, x = [q, q', z] (dimension 2 n + n_lag), with no root growing
-        at rest (:func:`dissipative_at_rest`)."""
-        coefficients, matrices = self._state_form(np.linalg.inv(self.mass), identity=True)
-        matrices[0] += dissipative_at_rest(ParametricMatrix(coefficients, matrices).at(0.0))
-        return ParametricMatrix(coefficients, matrices, second_order=self.n)
+        """First-order form x' = A(U) x, x = [q, q', z] (dimension 2 n + n_lag)."""
+        return ParametricMatrix(*self._state_form(np.linalg.inv(self.mass), identity=True), second_order=self.n)
 
     def state_derivative(self, change: "SecondOrderSystem") -> ParametricMatrix:
         """dA, the first-order change of :meth:`state_matrix` when this system's mass and blocks
