@@ -1,0 +1,122 @@
+"""The default critical speed is never less safe than a brute-force sweep of the full-order model.
+
+Truth: :func:`brute_force.lowest_onset` (every eigenvalue of the full order on a uniform grid, the
+first growing speed bisected), which can only miss a hump narrower than its step, so it lies at
+or above the true onset. The default path (:func:`dpflutter.critical_speeds`, basis chosen,
+certified search) must not be above it by more than the model's speed tolerance. Cases: what
+independent checks found non-conservative before the certified search, and random variants of
+every family of ``benchmarks/certified_vs_brute.py`` (its figures on 500 variants are in
+docs/reliability.md; here a few, on a coarser grid, to keep the suite fast).
+"""
+
+from __future__ import annotations
+
+import copy
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import dpflutter
+from brute_force import lowest_onset
+from dpflutter.analysis import Problem, analyze, critical_speeds
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from certified_vs_brute import FAMILIES, compare, family_variant, non_conservative  # noqa: E402
+from fast_vs_full import variants  # noqa: E402
+
+EXAMPLES = ROOT / "examples"
+DATA = ROOT / "tests" / "data"
+
+
+def with_changes(path: Path, **wing) -> dpflutter.Model:
+    data = dpflutter.load_model(path).model_dump(mode="json")
+    for key, value in wing.items():
+        section, _, field = key.partition("__")
+        data[section][field] = value
+    return dpflutter.Model.model_validate(data)
+
+
+def test_identical_propellers_diverging_in_pairs():
+    # every path reported no instability up to 350 m/s: the pair of real roots left det A's sign alone
+    model = dpflutter.load_model(DATA / "certified" / "identical_pair_divergence.yaml")
+    answer = critical_speeds(model)
+    truth = lowest_onset(Problem(model, "coupled", None), 170.0, 1.0)
+    assert answer["critical_type"] == "divergence"
+    assert abs(answer["critical_speed"] - truth) <= model.analysis.speed_tolerance
+    assert analyze(model).critical_speed == answer["critical_speed"]
+
+
+def test_a_graze_before_the_onset_on_the_widened_range():
+    # a hump from 29.48 to 29.85 m/s (peak g 9e-4) comes before the onset at 30.157 m/s
+    model = with_changes(DATA / "fast_search" / "graze_before_onset.yaml", flight__speed_range=[0.0, 150.0])
+    truth = lowest_onset(Problem(model, "coupled", None), 31.0, 0.05)
+    assert truth < 29.6
+    for answer in (critical_speeds(model)["critical_speed"], analyze(model).critical_speed):
+        assert answer <= truth + model.analysis.speed_tolerance
+
+
+@pytest.mark.parametrize("path, physical, stand_in", [
+    (EXAMPLES / "goland.yaml", {}, {"wing__chordwise_bending_stiffness": 1.0e15}),
+    (EXAMPLES / "goland.yaml", {"analysis__reduced_modes": "full"},
+     {"wing__chordwise_bending_stiffness": 1.0e15, "analysis__reduced_modes": "full"}),
+    (EXAMPLES / "hale.yaml", {"wing__elements": 4}, {"wing__elements": 4, "wing__chordwise_bending_stiffness": 1.0e15}),
+    (EXAMPLES / "hale.yaml", {"analysis__reduced_modes": "full"},
+     {"wing__chordwise_bending_stiffness": 1.0e15, "analysis__reduced_modes": "full"}),
+])
+def test_stand_in_stiffness_gives_the_physical_critical_speed(path, physical, stand_in):
+    # a 1e15 chordwise stiffness raised eps ||A|| and hid the low roots' growth (+8 to +11 %);
+    # each root's own error bound does not: the same answer as the physical value
+    base, stiff = with_changes(path, **physical), with_changes(path, **stand_in)
+    a, b = critical_speeds(base), critical_speeds(stiff)
+    assert a["critical_type"] == b["critical_type"]
+    assert abs(a["critical_speed"] - b["critical_speed"]) <= base.analysis.speed_tolerance
+
+
+def test_every_command_gives_one_answer_on_a_model_with_nearly_coincident_modes():
+    # the P2006T with its c.g. at 64 % chord: two torsion modes at 113.75 Hz became a growing
+    # pair at rest (critical 0.00 m/s from `flutter`, 147.59 m/s from `sensitivities`)
+    model = with_changes(EXAMPLES / "p2006t.yaml", wing__center_of_gravity=0.643)
+    fast = critical_speeds(model)
+    full = analyze(model)
+    sens = dpflutter.sensitivities(model, ["wing.torsional_stiffness"]).summary()
+    study = dpflutter.sweep(model, {"wing.torsional_stiffness": [model.wing.torsional_stiffness]}).to_dataframe()
+    assert fast["critical_type"] == "divergence" and abs(fast["critical_speed"] - 147.59) <= 0.01 * 147.59
+    for value in (full.critical_speed, sens["critical_speed"], float(study["critical_speed"].iloc[0])):
+        assert value == pytest.approx(fast["critical_speed"], abs=model.analysis.speed_tolerance)
+    limit = full.problem.frequency_limit / (2 * np.pi)
+    assert all(c.frequency_hz <= limit for c in full.crossings)
+
+
+def test_the_answer_does_not_depend_on_the_speed_tolerance_beyond_it():
+    # the Goland wing on the modified strip reported 1.28 m/s at tolerance 1e-6 (an 8,895 Hz
+    # beam mode, far beyond strip theory's range): at both tolerances the physical flutter
+    model = with_changes(EXAMPLES / "goland.yaml", wing__aerodynamic_model="modified-strip")
+    fine = with_changes(EXAMPLES / "goland.yaml", wing__aerodynamic_model="modified-strip", analysis__speed_tolerance=1e-6)
+    a, b = critical_speeds(model), critical_speeds(fine)
+    assert a["critical_type"] == b["critical_type"] == "flutter" and a["critical_speed"] > 100.0
+    assert abs(a["critical_speed"] - b["critical_speed"]) <= model.analysis.speed_tolerance
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_random_variants_are_never_less_safe_than_brute_force(family):
+    # two variants a family (seed 7), brute force on a 2 m/s grid: the figures of the 500-variant
+    # runs are in docs/reliability.md
+    compared = 0
+    for _, _, data, rng in variants(7, 40):
+        rng.integers(len(FAMILIES))  # the draw that picks the family in the benchmark
+        try:
+            model = dpflutter.Model.model_validate(family_variant(family, data, rng))
+        except ValueError:
+            continue
+        if model.wing.elements > 10:
+            continue
+        answer, truth = compare(model, 2.0)
+        assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
+        compared += 1
+        if compared == 2:
+            break
+    assert compared == 2

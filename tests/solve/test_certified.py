@@ -1,0 +1,97 @@
+"""The certified onset search against exact onsets of systems built to have them.
+
+Truths in closed form: uncoupled DOFs with unit masses, so every root is known; LAPACK's error
+bound against roots whose real part is exactly zero.
+"""
+
+import numpy as np
+import pytest
+
+from dpflutter.solve.certified import CertifiedSearch, snapshots
+from dpflutter.solve.parametric import Power, SecondOrderSystem, dissipative_at_rest
+from dpflutter.solve.rounding import rounding_errors
+
+TOLERANCE = 0.01  # m/s
+
+
+def static_pair(k0: tuple[float, float], k1: float = 0.037, damping: float = 30.0) -> SecondOrderSystem:
+    """Two static DOFs y'' + d y' + (k0_i - k1 U^2) y = 0: a real root crosses zero at sqrt(k0_i / k1)."""
+    s = SecondOrderSystem(np.eye(2), 0, ["a", "b"])
+    s.add(Power(0), stiffness=np.diag(k0), damping=damping * np.eye(2))
+    s.add(Power(2), stiffness=-k1 * np.eye(2))
+    return s
+
+
+def test_two_real_roots_crossing_zero_inside_one_interval_are_both_counted():
+    # det A keeps its sign when two real roots cross zero between two speeds: the count does not.
+    # Truth: divergence at sqrt(900 / 0.037) = 155.96 m/s, the second at 156.52 m/s, both inside
+    # the coarse interval 150-160 m/s.
+    k1 = 0.037
+    matrix = static_pair((900.0, 906.5), k1).state_matrix()
+    grid = np.arange(0.0, 310.0, 10.0)
+    found = CertifiedSearch(matrix, grid, TOLERANCE).run()
+    assert found.flutter is None
+    assert abs(found.divergence.speed - np.sqrt(900.0 / k1)) <= TOLERANCE
+    assert np.sign(np.linalg.det(matrix.at(150.0))) == np.sign(np.linalg.det(matrix.at(160.0)))
+
+
+def test_a_hump_between_evaluated_speeds_is_bounded_and_found():
+    # zeta(U) = c (U - 44)(U - 45), omega = 10 rad/s: unstable only from 44 to 45 m/s, inside the
+    # interval 40-60 m/s whose ends are both stable. The damping's curvature, known exactly
+    # at both ends) makes the bound reach zero there, and the search finds the onset at 44 m/s.
+    c, omega = 1e-3, 10.0
+    s = SecondOrderSystem(np.eye(1), 0, ["x"])
+    s.add(Power(0), stiffness=np.array([[omega**2]]), damping=np.array([[2 * omega * c * 44.0 * 45.0]]))
+    s.add(Power(1), damping=np.array([[-2 * omega * c * 89.0]]))
+    s.add(Power(2), damping=np.array([[2 * omega * c]]))
+    found = CertifiedSearch(s.state_matrix(), np.arange(0.0, 201.0, 20.0), TOLERANCE).run()
+    assert abs(found.flutter.speed - 44.0) <= TOLERANCE
+    assert found.flutter.frequency_hz == pytest.approx(omega / (2 * np.pi), rel=1e-6)
+
+
+def test_a_root_above_the_frequency_limit_is_outside_the_model():
+    # x'' + (c0 - c1 U) x' + k x = 0 at 100 rad/s flutters at 100 m/s; with a limit of 50 rad/s it
+    # is not an onset, and its growth is reported as outside the model.
+    s = SecondOrderSystem(np.eye(1), 0, ["x"])
+    s.add(Power(0), stiffness=np.array([[1e4]]), damping=np.array([[2.0]]))
+    s.add(Power(1), damping=np.array([[-0.02]]))
+    grid = np.arange(0.0, 201.0, 10.0)
+    assert abs(CertifiedSearch(s.state_matrix(), grid, TOLERANCE).run().flutter.speed - 100.0) <= TOLERANCE
+    limited = CertifiedSearch(s.state_matrix(), grid, TOLERANCE, limit=50.0).run()
+    assert limited.flutter is None and limited.outside is not None and 100.0 < limited.outside.speed <= 110.0
+
+
+def test_rounding_error_bound_covers_roots_whose_damping_is_exactly_zero():
+    # An undamped oscillator chain with one stiff stand-in DOF (1e12): every root is exactly
+    # imaginary, so the computed Re s is all error; LAPACK's bound must cover it, and must stay
+    # small for the low roots whatever the stand-in (not eps ||A||, which the stand-in dominates).
+    n = 6
+    k = np.diag(np.r_[np.linspace(10.0, 400.0, n - 1), 1e12])
+    k[0, 1] = k[1, 0] = -3.0
+    s = SecondOrderSystem(np.eye(n), 0, [str(i) for i in range(n)])
+    s.add(Power(0), stiffness=k)
+    a = s.state_matrix().at(0.0)
+    values, right = np.linalg.eig(a)
+    errors = rounding_errors(a, right, np.linalg.inv(right))
+    assert np.all(np.abs(values.real) <= errors)
+    low = np.abs(values) < 30.0
+    assert np.all(errors[low] < 1e-9 * np.linalg.norm(a))
+
+
+def test_growth_at_rest_is_removed_in_the_eigenbasis_and_nothing_else_changes():
+    # A non-symmetric mass couples two nearly coincident modes into a growing pair with damping;
+    # the change puts that pair on the imaginary axis and leaves the other roots exactly.
+    m = np.array([[1.0, 0.2, 0.0], [-0.2, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    s = SecondOrderSystem(m, 0, ["a", "b", "c"])
+    s.add(Power(0), stiffness=np.diag([100.0, 100.5, 400.0]), damping=np.diag([0.5, 0.0, 0.3]))
+    a = s.state_matrix().at(0.0)
+    before = np.linalg.eigvals(a)
+    assert before.real.max() > 1e-6  # it grows as built
+    after = np.linalg.eigvals(a + dissipative_at_rest(a))
+    errors = snapshots(s.state_matrix().dissipative_at_rest(), np.array([0.0]))[0].errors
+    assert after.real.max() <= errors.max()
+    kept = before[before.real < 0]
+    assert np.min(np.abs(kept[:, None] - after[None, :]), axis=1).max() < 1e-10
+    symmetric = SecondOrderSystem(np.eye(2), 0, ["a", "b"])
+    symmetric.add(Power(0), stiffness=np.diag([100.0, 100.5]), damping=np.diag([0.5, 0.2]))
+    assert not dissipative_at_rest(symmetric.state_matrix().at(0.0)).any()
