@@ -95,3 +95,19 @@ def test_growth_at_rest_is_removed_in_the_eigenbasis_and_nothing_else_changes():
     symmetric = SecondOrderSystem(np.eye(2), 0, ["a", "b"])
     symmetric.add(Power(0), stiffness=np.diag([100.0, 100.5]), damping=np.diag([0.5, 0.2]))
     assert not dissipative_at_rest(symmetric.state_matrix().at(0.0)).any()
+
+
+def test_balancing_is_scipys():
+    # the direct xGEBAL call and its transformation are scipy.linalg.matrix_balance's, bit for bit,
+    # on matrices with zero rows and columns (permutations) and entries spanning 14 decades (scaling)
+    import scipy.linalg
+
+    from dpflutter.solve.rounding import _balance
+
+    rng = np.random.default_rng(3)
+    for n in (3, 8, 30, 61):
+        a = rng.standard_normal((n, n)) * np.exp(rng.uniform(-16, 16, n))[:, None]
+        a[rng.random((n, n)) < 0.6] = 0.0
+        expected, transform = scipy.linalg.matrix_balance(a, permute=True, scale=True)
+        got, mine = _balance(a)
+        assert np.array_equal(got, expected) and np.array_equal(mine, transform)

@@ -29,6 +29,7 @@ growth is reported as outside the model, never as an onset. Nothing here knows a
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -75,14 +76,14 @@ class Snapshot:
             return real
         return ~real & (self.values.imag > 0) & (self.values.imag <= limit)
 
-    @property
+    @cached_property
     def real(self) -> np.ndarray:
         """Roots that cannot be told from real: |Im| <= sqrt(e |s|) + e, e the root's error (a real
         double root splits into +-sqrt(e |s|) i under a perturbation e)."""
         e = self.errors
         return np.abs(self.values.imag) <= np.sqrt(e * np.abs(self.values)) + e
 
-    @property
+    @cached_property
     def upper(self) -> np.ndarray:
         """One root of each conjugate pair (Im > 0) and every real root."""
         return self.real | (self.values.imag > 0)
@@ -208,6 +209,7 @@ class CertifiedSearch:
         self.matrix, self.tolerance, self.limit = matrix, float(tolerance), float(limit)
         self.grid = np.asarray(grid, dtype=float)
         self.evaluated: dict[float, Snapshot] = dict(known or {})
+        self._bounds: dict[tuple, Bounds] = {}
         self._at_many(self.grid)
 
     def _at_many(self, speeds: np.ndarray) -> None:
@@ -261,7 +263,7 @@ class CertifiedSearch:
         caller bisects."""
         a, b = self.at(u0), self.at(u1)
         growing = np.flatnonzero(b.growing(kind, self.limit))
-        bounds = Bounds(a, b, kind, self.limit)
+        bounds = self.bounds(kind, u0, u1)
         at = np.flatnonzero(np.isin(bounds.right, growing))
         h = u1 - u0
         rising = np.minimum(bounds.slopes0[at], bounds.slopes1[at]) - bounds.curvature[at] * h
@@ -308,7 +310,14 @@ class CertifiedSearch:
 
     def suspect(self, kind: str, u0: float, u1: float) -> bool:
         """Whether a root of ``kind`` may grow somewhere inside (u0, u1) by the damping bound."""
-        return Bounds(self.at(u0), self.at(u1), kind, self.limit).any()
+        return self.bounds(kind, u0, u1).any()
+
+    def bounds(self, kind: str, u0: float, u1: float) -> "Bounds":
+        """The damping bounds of ``kind`` over (u0, u1), computed once per interval."""
+        key = (kind, u0, u1)
+        if key not in self._bounds:
+            self._bounds[key] = Bounds(self.at(u0), self.at(u1), kind, self.limit)
+        return self._bounds[key]
 
     def outside(self) -> Outside | None:
         """The lowest evaluated speed at which a complex root above the frequency limit grows."""
@@ -382,9 +391,12 @@ class Bounds:
             np.abs([a.curvatures.real[i], b.curvatures.real[j], hermite0, hermite1]), axis=0)
         self.threshold = np.maximum(a.errors[i], b.errors[j])
         self.paired = _finite(_two_sided(r0, r1, d0, d1, k, h) - self.threshold)
-        self.lone = _finite(np.concatenate([
-            _one_sided(s, np.setdiff1d(np.flatnonzero(s.of_kind(kind, limit)), used), h)
-            for s, used in ((a, i), (b, j))]))
+        lone = []
+        for s, used in ((a, i), (b, j)):
+            alone = s.of_kind(kind, limit).copy()
+            alone[used] = False
+            lone.append(_one_sided(s, np.flatnonzero(alone), h))
+        self.lone = _finite(np.concatenate(lone))
 
     def any(self) -> bool:
         """Whether any root may grow inside."""

@@ -31,5 +31,22 @@ def rounding_errors(a: np.ndarray, right: np.ndarray, left: np.ndarray) -> np.nd
 
 
 def _balance(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """xGEBAL's balanced matrix and transformation T (A_b = T^-1 A T), as xGEEV balances."""
-    return scipy.linalg.matrix_balance(a, permute=True, scale=True)
+    """xGEBAL's balanced matrix and its transformation T = P D (A_b = T^-1 A T), as xGEEV balances:
+    the same LAPACK routine as ``scipy.linalg.matrix_balance(a, permute=True, scale=True)``,
+    called directly (its argument checks cost as much as the routine on these small matrices)."""
+    balanced, lo, hi, pivscale, info = _GEBAL(a, scale=1, permute=1)
+    if info < 0:
+        raise ValueError(f"illegal value in argument {-info} of LAPACK gebal")
+    n = a.shape[0]
+    scale = np.ones(n)
+    scale[lo : hi + 1] = pivscale[lo : hi + 1]
+    swaps = pivscale.astype(int) - 1  # xGEBAL's row and column interchanges, 1-based
+    order = np.arange(n)  # applied as xGEBAL applies them: from the last row down to hi, then from 0 up to lo
+    for j in list(range(n - 1, hi, -1)) + list(range(lo)):
+        order[[swaps[j], j]] = order[[j, swaps[j]]]
+    transform = np.zeros((n, n))
+    transform[order, np.arange(n)] = scale
+    return balanced, transform
+
+
+_GEBAL = scipy.linalg.get_lapack_funcs("gebal", (np.zeros(1),))
