@@ -31,7 +31,8 @@ def test_public_api_names_are_the_functions_not_modules():
 
 def test_readme_python_snippet_runs_as_a_script(tmp_path):
     """Saved as a file and run with ``python`` from the repository root, as a user would: the
-    sweep starts a local Dask cluster, whose workers import the script again (spawn)."""
+    sweep starts a local Dask cluster, whose workers import the script again (spawn). A first
+    script runs clean: nothing at all on stderr (no warning, no note on how the job ran)."""
     import os
     import subprocess
     import sys
@@ -45,4 +46,4 @@ def test_readme_python_snippet_runs_as_a_script(tmp_path):
     first = run.stdout.splitlines()[0].split()
     assert float(first[0]) > 0 and first[1] in ("flutter", "divergence")
     assert "span_position" in run.stdout and "critical_speed" in run.stdout
-    assert "Traceback" not in run.stderr
+    assert run.stderr == ""

@@ -2,6 +2,16 @@
 
 from __future__ import annotations
 
+import logging
+import os
+import sys
+import warnings
+
+#: Notes about how a job runs (not about the results): silent in scripts, printed by the CLI.
+log = logging.getLogger("dpflutter")
+
+_PACKAGE = os.path.dirname(os.path.abspath(__file__))
+
 
 class DpflutterError(Exception):
     """Base class: an error whose message is meant for the user, not a bug.
@@ -28,6 +38,14 @@ class AnalysisError(DpflutterError):
 
 class ModelWarning(UserWarning):
     """A valid model with something the user should know (printed as ``warning: ...``)."""
+
+
+def warn(message: str) -> None:
+    """Issue a :class:`ModelWarning` attributed to the caller's line: the first frame outside dpflutter."""
+    level, frame = 2, sys._getframe(1)  # stacklevel 2: the caller of warn()
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(_PACKAGE + os.sep):
+        level, frame = level + 1, frame.f_back
+    warnings.warn(ModelWarning(message), stacklevel=level)
 
 
 class StudyError(DpflutterError):

@@ -213,9 +213,10 @@ def test_empty_unreadable_and_wrong_top_level(tmp_path, content, words):
 def test_colocated_propellers_are_allowed_with_a_warning():
     data = example()
     data["propellers"].append(dict(data["propellers"][0]))  # same station (issue 4)
-    with pytest.warns(ModelWarning, match=r"propellers\[1\]: same hub and rotor plane as propellers\[0\]"):
+    with pytest.warns(ModelWarning, match=r"propellers\[1\] has the same hub and rotor plane as propellers\[0\]") as caught:
         model = model_from_data(data)
     assert len(model.propellers) == 2
+    assert caught[0].filename == __file__  # attributed to the caller's line, not to dpflutter's
 
 
 def test_staggered_propellers_do_not_overlap():

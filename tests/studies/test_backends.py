@@ -6,6 +6,7 @@ every backend runs the same function on the same validated model.
 """
 
 import json
+import re
 import subprocess
 import sys
 import time
@@ -72,12 +73,15 @@ def test_a_cluster_that_does_not_start_is_one_clear_error(small_model, monkeypat
         dpflutter.sweep(small_model, {"propellers[0].span_position": [0.2, 0.5, 0.8]}, workers=2)
 
 
-def test_a_small_study_runs_serially_and_says_so(small_model):
-    # 6 points of a few ms: starting 2 workers (DASK_STARTUP) would cost more than it saves.
-    import pytest
+def test_a_small_study_runs_serially_and_says_so(small_model, caplog):
+    # 6 points of a few ms: starting 2 workers (DASK_STARTUP) would cost more than it saves. That is
+    # how the job runs, not a problem with the model: a note on the "dpflutter" logger, no warning.
+    import logging
+    import warnings
 
-    from dpflutter.errors import ModelWarning
-
-    with pytest.warns(ModelWarning, match=r"6 points of .* ms: run here, serially .* starting 2 Dask workers"):
+    with warnings.catch_warnings(), caplog.at_level(logging.INFO, logger="dpflutter"):
+        warnings.simplefilter("error")
         study = dpflutter.sweep(small_model, GRID, workers=2)
+    assert any(re.search(r"6 points of .* ms run here, serially .* starting 2 Dask workers", r.getMessage())
+               for r in caplog.records)
     assert study.records == dpflutter.sweep(small_model, GRID).records

@@ -2,18 +2,20 @@
 
 User errors (bad model file, bad option value) print one line per problem on stderr and exit
 with code 2, without a traceback; ``--debug`` shows the traceback. Model warnings
-(:class:`~dpflutter.errors.ModelWarning`) print as ``warning: ...`` lines on stderr.
+(:class:`~dpflutter.errors.ModelWarning`) print as ``warning: ...`` lines on stderr, notes on how a job
+runs (the ``dpflutter`` logger, silent in scripts) as ``note: ...`` lines.
 """
 
 from __future__ import annotations
 
+import logging
 import sys
 import warnings
 from importlib import import_module
 
 import click
 
-from dpflutter.errors import DpflutterError, ModelWarning
+from dpflutter.errors import DpflutterError, ModelWarning, log
 
 #: Command modules; each defines ``command`` (a click command).
 COMMANDS = ("modes", "convergence", "flutter", "sweep", "layouts", "clearance", "sensitivities")
@@ -35,6 +37,7 @@ class Group(click.Group):
         return import_module(f"dpflutter.cli.{name}").command
 
     def invoke(self, ctx: click.Context):
+        _print_notes()
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("always", ModelWarning)
@@ -56,6 +59,18 @@ class Group(click.Group):
 
 #: Exit code after Ctrl-C (128 + SIGINT, the shell's convention).
 INTERRUPTED = 130
+
+
+def _print_notes() -> None:
+    """How a job runs (the ``dpflutter`` logger's info lines) prints as ``note: ...`` lines on stderr."""
+    if not any(isinstance(h, _NoteHandler) for h in log.handlers):
+        log.addHandler(_NoteHandler())
+        log.setLevel(logging.INFO)
+
+
+class _NoteHandler(logging.Handler):
+    def emit(self, record: logging.LogRecord) -> None:
+        click.echo(f"note: {record.getMessage()}", err=True)
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:

@@ -11,14 +11,13 @@ from __future__ import annotations
 import difflib
 import reprlib
 import typing
-import warnings
 from pathlib import Path
 from typing import Any
 
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from dpflutter.errors import ModelError, ModelWarning
+from dpflutter.errors import ModelError, warn
 from dpflutter.model.schema import PROBLEMS, Model, colocated_propellers
 
 #: A model file is a few kB; anything larger than this is not one (and could exhaust memory).
@@ -173,11 +172,8 @@ def model_from_data(
             raise ModelError([_line(source, lines, ("wing", "elements"), model.wing.elements, rule)])
     for i, j in colocated_propellers(model):
         where = _where(source, lines, ("propellers", j))
-        warnings.warn(
-            ModelWarning(f"{where}: propellers[{j}]: same hub and rotor plane as propellers[{i}]: "
-                         "analysed as superposed rotors (docs/reliability.md)"),
-            stacklevel=2,
-        )
+        warn(f"{where}: propellers[{j}] has the same hub and rotor plane as propellers[{i}]; "
+             "they are analysed as superposed rotors (docs/reliability.md).")
     return model
 
 

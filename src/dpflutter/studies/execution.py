@@ -17,14 +17,13 @@ from __future__ import annotations
 import math
 import os
 import time
-import warnings
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable, Iterator, Sequence
 
 import numpy as np
 
-from dpflutter.errors import DpflutterError, ModelWarning, StudyError
+from dpflutter.errors import DpflutterError, StudyError, log
 from dpflutter.model.schema import CASES, Model, case_problem
 from dpflutter.studies.progress import progress_bar
 from dpflutter.studies.store import Store, point_key
@@ -177,10 +176,9 @@ def _compute(items: list[tuple[Model, str]], keys: list[str], execution: Executi
     seconds = time.perf_counter() - first
     serial = seconds * (len(items) - 1)
     if execution.scheduler is None and serial < DASK_STARTUP:
-        warnings.warn(
-            f"{len(items)} points of {1e3 * seconds:.0f} ms: run here, serially (about {serial:.1f} s); starting "
-            f"{execution.workers} Dask workers takes about {DASK_STARTUP:g} s, more than they would save",
-            ModelWarning, stacklevel=2,
+        log.info(
+            "%d points of %.0f ms run here, serially (about %.1f s): starting %s Dask workers takes about %g s, "
+            "more than they would save.", len(items), 1e3 * seconds, serial, execution.workers, DASK_STARTUP,
         )
         for key, item in zip(keys[1:], items[1:]):
             finish(key, evaluate_batch([item], point)[0])
