@@ -47,3 +47,12 @@ def test_readme_python_snippet_runs_as_a_script(tmp_path):
     assert float(first[0]) > 0 and first[1] in ("flutter", "divergence")
     assert "span_position" in run.stdout and "critical_speed" in run.stdout
     assert run.stderr == ""
+
+
+def test_docs_describe_the_software_not_its_history():
+    # The docs are for users: no references to the project's issues or work sessions.
+    import re
+
+    for path in [Path("README.md"), *sorted(Path("docs").glob("*.md"))]:
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            assert not re.search(r"\bissues? #?\d+|\bthis session\b|\bthe issue's\b", line, re.I), f"{path}:{number}: {line}"
