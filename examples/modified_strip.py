@@ -1,6 +1,6 @@
 """Strip theory against the modified strip analysis on the Goland, HALE and P2006T wings.
 
-    python examples/modified_strip.py          # the flutter tables of docs/validation.md (issue 13)
+    python examples/modified_strip.py          # the flutter tables of docs/validation.md
 
 Columns (critical speed, m/s; F flutter, D divergence; flutter frequency in brackets, Hz):
 

@@ -7,7 +7,7 @@ import click
 from dpflutter.cli.options import case_option, echo_json, json_option, load, model_argument, plot_option, wrote
 from dpflutter.errors import StudyError
 
-#: The JSON keys of the command (issue 11), a subset of :meth:`Sensitivities.summary`.
+#: The JSON keys of the command, a subset of :meth:`Sensitivities.summary`.
 KEYS = ("critical_speed", "critical_type", "critical_mode", "flutter_speed", "flutter_frequency_hz", "flutter_mode",
         "divergence_speed", "onsets", "values", "derivatives", "elasticities", "one_sided", "refused", "warnings")
 

@@ -659,7 +659,7 @@ def structural_dofs(model: Model) -> int:
     return (12 - 2 * rigid) * wing.elements + 2 * len(model.propellers)
 
 
-#: Hubs closer than this (m) are one station: co-located propellers are allowed (issue 4).
+#: Hubs closer than this (m) are one station: co-located propellers are allowed (superposed rotors).
 COLOCATED = 1e-9
 
 
@@ -677,7 +677,7 @@ def overlapping_propellers(model: Model) -> dict[tuple[int, int], float]:
 
     Rule (docs/reliability.md): rotor planes closer than the larger blade chord and hubs closer
     than the sum of the radii, but not at the same point. Co-located propellers (hubs within
-    :data:`COLOCATED`) are allowed: issue 4 requires that propellers at one station work (the
+    :data:`COLOCATED`) are allowed: propellers at one station must work (the
     model superposes them); :func:`colocated_propellers` lists them for a warning.
     """
     out = {}

@@ -60,7 +60,7 @@ def progress_bar(total: int, already: int, description: str, enabled: bool) -> I
         yield Bar(progress, task)
 
 
-#: A single analysis shows a progress bar once it has run this long, s (issue 14: no silent waits).
+#: A single analysis shows a progress bar once it has run this long, s (no silent waits).
 QUIET_SECONDS = 2.0
 
 
