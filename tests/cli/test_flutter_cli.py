@@ -40,7 +40,7 @@ def test_csv_and_plot(tmp_path):
     assert result.exit_code == 0
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 146 * 2  # speeds x tracked modes (two propeller modes)
-    assert {"speed_m_s", "frequency_hz", "g", "damping_ratio"} <= set(rows[0])
+    assert {"speed_m_s", "frequency_hz", "g_positive_unstable", "damping_ratio_positive_stable"} <= set(rows[0])
     assert (tmp_path / "vg_propellers-only.png").stat().st_size > 10_000
 
 

@@ -34,14 +34,14 @@ def test_flutter_dataset_is_the_result_relabelled(result):
     ds = result.to_xarray()
     assert ds.sizes["speed"] == result.speeds.size and ds.sizes["mode"] == len(result.mode_names)
     np.testing.assert_array_equal(ds["speed"], result.speeds)
-    np.testing.assert_array_equal(ds["g"], result.g)
+    np.testing.assert_array_equal(ds["g_positive_unstable"], result.g)
     np.testing.assert_array_equal(ds["frequency"], result.frequency_hz)
-    np.testing.assert_array_equal(ds["damping_ratio"], result.damping_ratio)
+    np.testing.assert_array_equal(ds["damping_ratio_positive_stable"], result.damping_ratio)
     np.testing.assert_array_equal(ds["root"], result.roots)
     assert list(ds["mode_name"].values) == result.mode_names
     assert list(ds["crossing_speed"].values) == [c.speed for c in result.crossings]
     assert list(ds["crossing_type"].values) == [c.kind for c in result.crossings]
-    assert ds.attrs["critical_speed"] == result.critical_speed and ds["g"].attrs["units"] == "1"
+    assert ds.attrs["critical_speed"] == result.critical_speed and ds["g_positive_unstable"].attrs["units"] == "1"
     shape = ds["shape"].values
     assert shape.shape == (len(result.crossings), len(result.problem.solver_system.physical_labels))
     np.testing.assert_allclose(np.abs(shape).max(axis=1), 1.0, rtol=1e-14)  # largest component 1
@@ -55,8 +55,8 @@ def test_netcdf_round_trip_and_plain_reader(result, tmp_path):
     assert list(back["mode_name"].values) == result.mode_names
     assert back["crossing_onset"].dtype == bool
     with netcdf_file(path, mmap=False) as f:  # no xarray, no dpflutter: the file alone
-        g = f.variables["g"].data.copy()
-        assert f.variables["g"].dimensions == ("speed", "mode")
+        g = f.variables["g_positive_unstable"].data.copy()
+        assert f.variables["g_positive_unstable"].dimensions == ("speed", "mode")
         assert f.variables["speed"].units == b"m/s"
     np.testing.assert_array_equal(g, result.g)
 

@@ -73,8 +73,11 @@ def flutter_dataset(result: "FlutterResult") -> "xr.Dataset":
     modes = np.arange(1, len(result.mode_names) + 1)  # numbered from 1, as every mode number a user sees
     data = {
         "frequency": _variable(("speed", "mode"), result.frequency_hz, "Hz", "frequency |Im s| / (2 pi) of the tracked root"),
-        "g": _variable(("speed", "mode"), result.g, "1", "damping g = 2 Re(s) / |s| (positive: unstable)"),
-        "damping_ratio": _variable(("speed", "mode"), result.damping_ratio, "1", "damping ratio -Re(s) / |s| (positive: stable)"),
+        # the two damping measures have opposite signs: their names say which sign is unstable
+        "g_positive_unstable": _variable(("speed", "mode"), result.g, "1",
+                                         "V-g damping g = 2 Re(s) / |s| = -2 damping ratio (positive: unstable)"),
+        "damping_ratio_positive_stable": _variable(("speed", "mode"), result.damping_ratio, "1",
+                                                   "damping ratio -Re(s) / |s| = -g / 2 (positive: stable)"),
         "root": _variable(("speed", "mode"), result.roots, "1/s", "eigenvalue s of the tracked mode"),
         "natural_frequency": _variable(("vacuum_mode",), np.asarray(result.natural_frequencies_hz), "Hz",
                                        "in-vacuo natural frequency"),
@@ -111,7 +114,7 @@ def flutter_dataset(result: "FlutterResult") -> "xr.Dataset":
         "title": f"dpflutter flutter analysis: {result.name}",
         "model_name": result.name, "case": result.case, "density": result.density, "density_units": "kg/m^3",
         "critical_speed": critical.speed if critical else np.nan, "critical_type": critical.kind if critical else "",
-        "source": f"dpflutter {_version()}", "conventions": "g = 2 Re(s)/|s|, docs/theory.md",
+        "source": f"dpflutter {_version()}", "conventions": "g_positive_unstable = 2 Re(s)/|s| = -2 damping_ratio_positive_stable, docs/theory.md sec. 1",
     }
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
@@ -186,7 +189,7 @@ def clearance_dataset(result: "ClearanceResult") -> "xr.Dataset":
     speeds = [r.get("speeds") for r in result.records if r.get("speeds")]
     if speeds and all(s == speeds[0] for s in speeds) and len(speeds) == len(rows):
         g = np.array([_numbers(r["g_max"]) for r in result.records])
-        data["g_max"] = _variable(("case", "speed"), g, "1", "highest g of the tracked modes")
+        data["g_max"] = _variable(("case", "speed"), g, "1", "highest V-g damping g = 2 Re(s)/|s| of the tracked modes (positive: unstable)")
         coords["speed"] = ("speed", np.asarray(speeds[0]), {"units": "m/s", "long_name": "true airspeed"})
     rules = result.requirement.as_dict()
     attrs = {"title": f"dpflutter clearance: {result.name}", "model_name": result.name,

@@ -10,10 +10,16 @@ from dpflutter.io.atomic import write_text
 
 
 def flutter_csv(result, path: str | Path) -> Path:
-    """One row per (speed, tracked mode, numbered from 1): speed m/s, frequency Hz, g, damping ratio, Re, Im (1/s)."""
+    """One row per (speed, tracked mode, numbered from 1): speed m/s, frequency Hz, damping, Re, Im (1/s).
+
+    The two damping columns have opposite signs and say so in their names (docs/theory.md, sec. 1):
+    ``g_positive_unstable`` = 2 Re(s)/|s| (the V-g convention) and ``damping_ratio_positive_stable``
+    = -Re(s)/|s|, so g = -2 damping_ratio. Neither is the model's ``wing.structural_damping``
+    (Nastran's g = 2 zeta of a mode in vacuo, positive damped).
+    """
     buffer = io.StringIO()
     writer = csv.writer(buffer)
-    writer.writerow(["speed_m_s", "mode", "mode_name", "frequency_hz", "g", "damping_ratio", "real_1_s", "imag_1_s"])
+    writer.writerow(["speed_m_s", "mode", "mode_name", "frequency_hz", "g_positive_unstable", "damping_ratio_positive_stable", "real_1_s", "imag_1_s"])
     freq, g, zeta = result.frequency_hz, result.g, result.damping_ratio
     for k, u in enumerate(result.speeds):
         for m, name in enumerate(result.mode_names):
