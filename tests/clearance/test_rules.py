@@ -22,7 +22,7 @@ def record(critical=None, rho=RHO0, g=None):
     speeds = np.linspace(10.0, 200.0, 96)
     return {"density": rho, "critical_speed": critical, "critical_type": None if critical is None else "flutter",
             "speeds": speeds.tolist(), "g_max": (np.full(96, -0.05) if g is None else g).tolist(),
-            "g_max_mode": [0] * 96, "tracked_modes": ["1st bending"]}
+            "g_max_mode": [1] * 96, "tracked_modes": [{"mode": 1, "name_at_0": "1st bending", "frequency_hz_at_0": 3.0}]}
 
 
 def test_eas_and_tas_have_the_same_dynamic_pressure():
@@ -73,7 +73,8 @@ def test_damping_margin_up_to_vd():
     assert verdict.passed and verdict.damping["highest_g"] == pytest.approx(-0.05)
     g = np.where(np.abs(speeds - 60.0) < 1.0, -0.02, -0.05)  # one speed below V_D with too little damping
     verdict = judge(NOMINAL, record(None, g=g), rule, TOLERANCE)
-    assert not verdict.passed and verdict.damping["speed_tas"] == 60.0 and verdict.damping["mode"] == "1st bending"
+    assert not verdict.passed and verdict.damping["speed_tas"] == 60.0 and verdict.damping["mode"] == 1
+    assert verdict.damping["mode_name_at_0"] == "1st bending"
     # V_D between grid speeds: g there is interpolated from its neighbours
     rule = Requirement(101.0, "TAS", damping_margin=0.03)
     g = np.where(speeds > 100.0, 0.0, -0.05)  # jumps from -0.05 at 100 to 0 at 102: -0.025 at 101

@@ -47,3 +47,27 @@ def test_csv_and_plot(tmp_path):
 def test_unknown_case_is_refused():
     result = CliRunner().invoke(cli, ["flutter", EXAMPLE, "--case", "tail-only"])
     assert result.exit_code == 2
+
+
+def test_mode_names_agree_between_table_crossing_lines_and_json():
+    # Each crossing names its tracked mode by that mode's shape at 0 m/s, as the table does, and
+    # gives its own shape at the crossing: the JSON says the same with the same 1-based numbers.
+    import re
+
+    data = json.loads(run("flutter", EXAMPLE, "--json").stdout)
+    text = run("flutter", EXAMPLE).stdout
+    unwrapped = re.sub(r"\n +\+ ", " + ", text)  # names wrapped to the terminal width
+    table = dict(re.findall(r"^ +(\d+) +[-\d.]+ +[-\d.]+ +[-\d.]+  (.+)$", unwrapped, re.M))
+    tracked = {m["mode"]: m["name_at_0"] for m in data["tracked_modes"]}
+    assert {int(k): v for k, v in table.items()} == tracked and sorted(tracked) == list(range(1, len(tracked) + 1))
+    at_zero = [(int(k), v) for k, v in re.findall(r"shape of mode (\d+) at 0 m/s: +(.+)$", unwrapped, re.M)]
+    onsets = re.findall(r"shape at the (?:onset|recovery): +(.+)$", unwrapped, re.M)
+    assert len(onsets) == len(data["crossings"]) >= 2  # this example has a divergence and a flutter onset
+    flutter = [c for c in data["crossings"] if c["mode"] is not None]
+    assert at_zero == [(c["mode"], c["mode_name_at_0"]) for c in flutter]
+    assert all(tracked[c["mode"]] == c["mode_name_at_0"] for c in flutter)
+    assert onsets == [c["shape_at_crossing"] for c in data["crossings"]]
+    assert data["flutter_mode"] == next(c["shape_at_crossing"] for c in data["crossings"] if c["type"] == "flutter")
+    # whirl is a flutter mode's property: a divergence carries none
+    assert data["critical_type"] == "divergence" and "critical_whirl" not in data
+    assert all("whirl" not in c for c in data["crossings"] if c["type"] == "divergence")

@@ -26,6 +26,10 @@ class FlutterResult:
     g = 2 Re(root)/|root| (V-g convention, positive = unstable) and damping_ratio =
     -Re(root)/|root| (positive = stable), so g = -2 damping_ratio. Modes are numbered from 1 in
     everything a user sees (tables, JSON, plots); ``Crossing.mode`` is the 0-based index.
+
+    Two names per mode, never to be mixed up: ``mode_names[m]`` is tracked mode m's shape at
+    0 m/s (how the table lists it), :meth:`crossing_name` a crossing's shape at the crossing
+    (a flutter mode's shape at onset is a coalescence of several, so it differs).
     """
 
     name: str
@@ -95,7 +99,7 @@ class FlutterResult:
         return self.participations[self.crossings.index(crossing)]
 
     def crossing_name(self, crossing: Crossing | None) -> str | None:
-        """The crossing mode's name from its shape at the crossing (participation), else its tracked name."""
+        """The crossing mode's shape at the crossing (participation), else its tracked name (its shape at 0 m/s)."""
         if crossing is None:
             return None
         part = self.participation_of(crossing)
@@ -110,7 +114,15 @@ class FlutterResult:
         return flutter_dataset(self)
 
     def summary(self) -> dict:
-        """JSON-ready summary: critical speeds (m/s), frequencies (Hz), what the modes are, all crossings."""
+        """JSON-ready summary: critical speeds (m/s), frequencies (Hz), what the modes are, all crossings.
+
+        Every ``mode`` number counts from 1, as in the tables and plots: ``tracked_modes`` lists
+        each tracked mode with its number, its shape at 0 m/s (``name_at_0``) and its frequency
+        there. ``critical_mode``, ``flutter_mode``, ``divergence_mode`` and each crossing's
+        ``shape_at_crossing`` are the shapes at the crossing; a crossing's ``mode_name_at_0`` is
+        its tracked mode's name in ``tracked_modes``. ``whirl`` (``critical_whirl``) is given only
+        for a flutter mode in which propellers whirl (forward or backward).
+        """
         crit, flut, div = self.critical, self.flutter, self.divergence
 
         def shares(c):
@@ -119,7 +131,18 @@ class FlutterResult:
 
         def whirl(c):
             part = self.participation_of(c)
-            return part.whirl if part is not None else None
+            return part.whirl if part is not None and c.kind == "flutter" else None
+
+        def crossing(c):
+            number = {k: v for k, v in c.as_dict().items() if k != "mode_name"}
+            return {
+                **number,
+                "mode_name_at_0": self.mode_names[c.mode] if c.mode is not None else None,
+                "shape_at_crossing": self.crossing_name(c),
+                "participation": shares(c),
+                **({"whirl": whirl(c)} if whirl(c) else {}),
+                "below_range": self.below_range(c),
+            }
 
         return {
             "name": self.name,
@@ -131,7 +154,7 @@ class FlutterResult:
             "critical_frequency_hz": crit.frequency_hz if crit else None,
             "critical_mode": self.crossing_name(crit),
             "critical_participation": shares(crit),
-            "critical_whirl": whirl(crit),
+            **({"critical_whirl": whirl(crit)} if crit is not None and whirl(crit) else {}),
             "critical_below_range": self.below_range(crit) if crit else None,
             "flutter_speed": flut.speed if flut else None,
             "flutter_frequency_hz": flut.frequency_hz if flut else None,
@@ -139,18 +162,11 @@ class FlutterResult:
             "divergence_speed": div.speed if div else None,
             "divergence_mode": self.crossing_name(div),
             "natural_frequencies_hz": [float(f) for f in self.natural_frequencies_hz],
-            "tracked_modes": self.mode_names,
-            "tracked_frequencies_hz_at_0": [float(f) for f in self.start_frequencies_hz],
-            "crossings": [
-                {
-                    **c.as_dict(self.mode_names),
-                    "name": self.crossing_name(c),
-                    "participation": shares(c),
-                    "whirl": whirl(c),
-                    "below_range": self.below_range(c),
-                }
-                for c in self.crossings
+            "tracked_modes": [
+                {"mode": m + 1, "name_at_0": name, "frequency_hz_at_0": float(f)}
+                for m, (name, f) in enumerate(zip(self.mode_names, self.start_frequencies_hz))
             ],
+            "crossings": [crossing(c) for c in self.crossings],
             "speed_range": [float(self.speeds[0]), float(self.speeds[-1])],
             "basis": self.basis.as_dict() if self.basis is not None else None,
             "warnings": list(self.warnings),

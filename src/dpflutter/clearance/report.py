@@ -117,7 +117,7 @@ def vg_svg(result, prefix: str, lines: dict[str, float]) -> str:
     svg = svg[svg.index("<svg"):]  # drop the XML prolog and doctype: inline SVG in HTML5
     svg = re.sub(r'<svg([^>]*?) width="[^"]*" height="[^"]*"', r"<svg\1", svg, count=1)
     for m, name in enumerate(result.mode_names):
-        title = f"<title>{_e(f'{m + 1}: {name}')}</title>"
+        title = f"<title>{_e(f'{m + 1}: {name} (shape at 0 m/s)')}</title>"
         for part in ("g", "f"):
             svg = svg.replace(f'<g id="{prefix}-mode{m}-{part}">', f'<g id="{prefix}-mode{m}-{part}">{title}', 1)
     return svg
@@ -146,7 +146,7 @@ def matrix_section(result: ClearanceResult) -> str:
     rules = result.requirement
     unit = rules.measure
     head = ("<tr><th>case</th><th>what changes</th><th>required<br>m/s " + unit + "</th><th>critical<br>m/s " + unit +
-            "</th><th>critical<br>m/s TAS</th><th>type</th><th>critical mode</th><th>margin</th>"
+            "</th><th>critical<br>m/s TAS</th><th>type</th><th>critical mode<br>(shape at onset)</th><th>margin</th>"
             + ("<th>highest g<br>up to V<sub>D</sub></th>" if rules.damping_margin is not None else "")
             + "<th>verdict</th></tr>")
     rows = []

@@ -106,7 +106,7 @@ class Verdict:
     margin: float | None
     passed: bool
     reason: str
-    damping: dict | None = None  # highest g up to V_D: {"limit", "highest_g", "speed_tas", "mode"}
+    damping: dict | None = None  # highest g up to V_D: {"limit", "highest_g", "speed_tas", "mode" (from 1), "mode_name_at_0"}
 
 
 def damping_check(record: dict, dive_tas: float, margin: float) -> dict:
@@ -121,11 +121,12 @@ def damping_check(record: dict, dive_tas: float, margin: float) -> dict:
         mode = record["g_max_mode"][k if share >= 0.5 else k - 1]
         candidates.append((float(np.interp(dive_tas, speeds, g)), float(dive_tas), mode))
     if not candidates:
-        return {"limit": -margin, "highest_g": None, "speed_tas": None, "mode": None, "passed": True}
+        return {"limit": -margin, "highest_g": None, "speed_tas": None, "mode": None, "mode_name_at_0": None, "passed": True}
     highest, speed, mode = max(candidates, key=lambda c: c[0])
-    names = record.get("tracked_modes") or []
-    name = names[mode] if isinstance(mode, int) and 0 <= mode < len(names) else None
-    return {"limit": -margin, "highest_g": highest, "speed_tas": speed, "mode": name, "passed": highest <= -margin}
+    names = {m["mode"]: m["name_at_0"] for m in record.get("tracked_modes") or []}
+    name = names.get(mode)
+    return {"limit": -margin, "highest_g": highest, "speed_tas": speed, "mode": mode, "mode_name_at_0": name,
+            "passed": highest <= -margin}
 
 
 def judge(case: Case, record: dict, requirement: Requirement, tolerance: float) -> Verdict:
@@ -149,7 +150,7 @@ def judge(case: Case, record: dict, requirement: Requirement, tolerance: float) 
         damping = damping_check(record, requirement.to_tas(requirement.dive_speed, rho), requirement.damping_margin)
         if not damping["passed"]:
             reason += (f"; g = {damping['highest_g']:.4f} above -{requirement.damping_margin:g} at "
-                       f"{damping['speed_tas']:.1f} m/s TAS ({damping['mode']})")
+                       f"{damping['speed_tas']:.1f} m/s TAS (mode {damping['mode']}, {damping['mode_name_at_0']} at 0 m/s)")
     passed = speed_ok and (damping is None or damping["passed"])
     return Verdict(required, required_tas, critical, margin, passed, reason, damping)
 

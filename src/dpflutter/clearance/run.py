@@ -38,7 +38,7 @@ def case_point(model: Model, case: str) -> dict:
     """One clearance case: :meth:`FlutterResult.summary` of the full analysis, plus the g envelope.
 
     ``speeds`` (m/s TAS) is the sweep; ``g_max[k]`` the highest g of the tracked modes at
-    ``speeds[k]`` and ``g_max_mode[k]`` the index of that mode in ``tracked_modes``.
+    ``speeds[k]`` and ``g_max_mode[k]`` that mode's number (from 1, as in ``tracked_modes``).
     """
     from dpflutter.analysis import analyze
 
@@ -52,7 +52,7 @@ def case_point(model: Model, case: str) -> dict:
     return summary | {
         "speeds": result.speeds.tolist(),
         "g_max": [float(v) if np.isfinite(v) else None for v in peak],
-        "g_max_mode": [int(k) if has_modes else None for k in worst],
+        "g_max_mode": [int(k) + 1 if has_modes else None for k in worst],
     }
 
 
@@ -105,9 +105,9 @@ class ClearanceResult:
             "required_speed_tas": verdict.required_speed_tas,
             "critical_speed_tas": record.get("critical_speed"),
             "critical_frequency_hz": record.get("critical_frequency_hz"),
-            "critical_whirl": record.get("critical_whirl"),
             "flutter_speed_tas": record.get("flutter_speed"),
             "divergence_speed_tas": record.get("divergence_speed"),
+            **({"critical_whirl": record["critical_whirl"]} if record.get("critical_whirl") else {}),
             "damping": verdict.damping,
             "verdict": verdict.reason,
             "warnings": record.get("warnings") or [],

@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
-    wrote, echo_json, case_option, json_option, load, model_argument, netcdf_option, plot_option, write_netcdf,
+    wrote, echo_json, case_option, last_column, json_option, load, model_argument, netcdf_option, plot_option, write_netcdf,
 )
 
 
@@ -48,32 +48,43 @@ def command(model_file: str, case: str, as_json: bool, plot_dir: str | None, csv
 def print_table(result) -> None:
     s = result.summary()
     lo, hi = s["speed_range"]
-    click.echo(f"{result.name}  (case {result.case}, rho = {result.density:.4f} kg/m^3, V = {lo:g}-{hi:g} m/s)")
+    click.echo(result.name)
+    click.echo(f"case {result.case}, rho = {result.density:.4f} kg/m^3, V = {lo:g}-{hi:g} m/s")
     aero = result.aerodynamics
     if aero is not None:
         click.echo(f"aerodynamics: {aero['model']} theory, {aero['compressibility']}")
     if result.basis is not None:
         click.echo(f"basis: {result.basis.describe()}")
     click.echo("")
-    click.echo(f"{'mode':>4}  {'f(0) Hz':>9}  {'g min':>8}  {'g max':>8}  name (at 0 m/s)")
+    click.echo(f"{'mode':>4}  {'f(0) Hz':>9}  {'g min':>8}  {'g max':>8}  shape at 0 m/s")
     for m, name in enumerate(result.mode_names):
         g = result.g[:, m]
-        click.echo(f"{m + 1:>4}  {result.start_frequencies_hz[m]:>9.3f}  {g.min():>8.4f}  {g.max():>8.4f}  {name}")
-    click.echo(f"  f(0): frequency at 0 m/s with the air's apparent mass; g = 2 Re(s)/|s| over {lo:g}-{hi:g} m/s (> 0 unstable)")
+        click.echo(last_column(f"{m + 1:>4}  {result.start_frequencies_hz[m]:>9.3f}  {g.min():>8.4f}  {g.max():>8.4f}  ", name))
+    click.echo("  f(0): frequency at 0 m/s with the air's apparent mass;")
+    click.echo(f"  g = 2 Re(s)/|s| over {lo:g}-{hi:g} m/s (> 0 unstable)")
     click.echo("")
     if not result.crossings:
         click.echo("no flutter or divergence from 0 m/s to the top of the range")
     for c in result.crossings:
-        what = "onset" if c.onset else "recovery"
-        where = "  (below the range)" if result.below_range(c) else ""
-        name = result.crossing_name(c)
-        mode = f"  mode {c.mode + 1}" if c.mode is not None else ""
-        freq = f"  {c.frequency_hz:7.3f} Hz" if c.kind == "flutter" else ""
-        click.echo(f"  {c.kind:<10} {what:<8} {c.speed:9.2f} m/s{freq}{mode}: {name}{where}")
+        for line in crossing_lines(result, c):
+            click.echo(line)
     click.echo("")
     if result.critical:
         c = result.critical
-        detail = f", {c.frequency_hz:.3f} Hz" if c.kind == "flutter" else ""
-        click.echo(f"critical speed: {c.speed:.2f} m/s ({c.kind}{detail}): {result.crossing_name(c)}")
+        click.echo(f"critical speed: {c.speed:.2f} m/s, {c.kind}" + (f" at {c.frequency_hz:.3f} Hz" if c.kind == "flutter" else ""))
     else:
         click.echo("critical speed: none up to the top of the range")
+
+
+def crossing_lines(result, c) -> list[str]:
+    """A crossing: kind, speed (m/s), frequency (Hz); its tracked mode's shape at 0 m/s and its shape there."""
+    what = "onset" if c.onset else "recovery"
+    where = " (below the range)" if result.below_range(c) else ""
+    freq = f", {c.frequency_hz:.3f} Hz" if c.kind == "flutter" else ""
+    lines = [f"  {c.kind} {what} at {c.speed:.2f} m/s{freq}{where}"]
+    labels = [f"shape of mode {c.mode + 1} at 0 m/s:"] if c.mode is not None else []
+    labels.append(f"shape at the {what}:")
+    pad = max(map(len, labels)) + 1
+    names = ([result.mode_names[c.mode]] if c.mode is not None else []) + [result.crossing_name(c)]
+    lines += [last_column(f"      {label:<{pad}}", name) for label, name in zip(labels, names)]
+    return lines

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
 
 import click
 
@@ -82,3 +83,23 @@ def echo_study_footer(outcome, store: str | None) -> None:
 def wrote(path) -> None:
     """Tell the user (on stderr, so stdout stays clean for --json) that a file was written."""
     click.echo(f"wrote {path}", err=True)
+
+
+def width() -> int:
+    """Columns of the terminal (80 when not a terminal, as for a pipe or a file)."""
+    return shutil.get_terminal_size((80, 24)).columns
+
+
+def last_column(prefix: str, text: str) -> str:
+    """``prefix`` + ``text``, the text wrapped under itself to fit :func:`width`.
+
+    A mode name breaks only between its terms (``60 % 1st torsion + 24 % prop 0 pitch``).
+    """
+    room = max(20, width() - len(prefix))
+    lines: list[str] = []
+    for term in text.split(" + "):
+        if lines and len(lines[-1]) + 3 + len(term) <= room:
+            lines[-1] += " + " + term
+        else:
+            lines.append(("+ " if lines else "") + term)
+    return prefix + ("\n" + " " * len(prefix)).join(lines)

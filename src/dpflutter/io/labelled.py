@@ -32,10 +32,10 @@ STUDY_FIELDS = {
     "critical_speed": ("m/s", "lowest critical speed (true airspeed)"),
     "critical_type": ("", "type of the critical instability: flutter or divergence"),
     "critical_frequency_hz": ("Hz", "frequency at the critical speed (0 for divergence)"),
-    "critical_mode": ("", "name of the critical mode"),
+    "critical_mode": ("", "name of the critical mode: its shape at the onset"),
     "flutter_speed": ("m/s", "lowest flutter speed (true airspeed)"),
     "flutter_frequency_hz": ("Hz", "flutter frequency"),
-    "flutter_mode": ("", "name of the flutter mode"),
+    "flutter_mode": ("", "name of the flutter mode: its shape at the onset"),
     "divergence_speed": ("m/s", "lowest divergence speed (true airspeed)"),
     "error": ("", "why the analysis of the point failed (empty: it did not)"),
 }
@@ -85,7 +85,7 @@ def flutter_dataset(result: "FlutterResult") -> "xr.Dataset":
     coords = {
         "speed": ("speed", result.speeds, {"units": "m/s", "long_name": "true airspeed"}),
         "mode": ("mode", modes, {"long_name": "tracked mode number (from 1)"}),
-        "mode_name": ("mode", _text(result.mode_names), {"long_name": "tracked mode"}),
+        "mode_name": ("mode", _text(result.mode_names), {"long_name": "tracked mode: its shape at 0 m/s"}),
     }
     crossings = result.crossings
     if crossings:
@@ -175,7 +175,7 @@ def clearance_dataset(result: "ClearanceResult") -> "xr.Dataset":
         "margin": _variable(("case",), _numbers(column("margin")), "1", "critical / required - 1 (NaN: stable over the sweep)"),
         "passed": _variable(("case",), np.array(column("passed"), dtype=bool), "", "the case meets the requirement"),
         "critical_type": _variable(("case",), _text(column("critical_type")), "", "flutter or divergence"),
-        "critical_mode": _variable(("case",), _text(column("critical_mode")), "", "critical mode"),
+        "critical_mode": _variable(("case",), _text(column("critical_mode")), "", "critical mode: its shape at the onset"),
         "kind": _variable(("case",), _text(column("kind")), "", "kind of case"),
         "failure": _variable(("case",), np.array(column("failure"), dtype=bool), "", "a failure condition"),
         "altitude": _variable(("case",), _numbers(column("altitude")), "m", "ISA altitude set by the case (NaN: the model's)"),

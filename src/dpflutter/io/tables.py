@@ -38,7 +38,7 @@ STUDY_COLUMNS = {
     "critical_frequency_hz": "f (Hz)",
     "flutter_speed": "flutter (m/s)",
     "divergence_speed": "divergence (m/s)",
-    "flutter_mode": "flutter mode",
+    "flutter_mode": "flutter mode (shape at onset)",
     "error": "error",
 }
 

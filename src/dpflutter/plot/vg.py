@@ -2,7 +2,7 @@
 
 The g axis spans every tracked mode's whole range (and 0). Each onset in the range is marked on
 both panels and numbered at the top of the g panel; the numbered notes (every onset, those below
-the range too, with the mode's name from its shape there) are a legend outside the axes: onsets a few
+the range too, with the mode's shape at the onset; the tracked modes' legend gives their shapes at 0 m/s) are a legend outside the axes: onsets a few
 tenths of a m/s apart (the P2006T clean wing diverges at 150.5 and flutters at 150.7 m/s) keep
 separate, readable marks and notes.
 """
@@ -79,7 +79,7 @@ def vg_figure(result):
             text += f"\n    {crossing.frequency_hz:.2f} Hz, mode {crossing.mode + 1}"
         name = result.crossing_name(crossing)
         if name:
-            text += f"\n    {name}"
+            text += f"\n    shape at onset: {name}"
         keys.append(Line2D([], [], label=text, **(line | mark)))
     span = float(result.speeds[-1] - result.speeds[0]) or 1.0
     _onset_tags(ax_g, [(k, c.speed) for k, c in enumerate(onsets, 1) if not result.below_range(c)], span)
@@ -90,7 +90,7 @@ def vg_figure(result):
     ax_f.set_ylabel("frequency (Hz)")
     ax_f.set_xlabel("true airspeed (m/s)")
     ax_g.set_title(f"{result.name}\n{CASE_TITLES.get(result.case, result.case)}, rho = {result.density:.4f} kg/m$^3$")
-    legend = ax_g.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="tracked modes")
+    legend = ax_g.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="tracked modes (shape at 0 m/s)")
     for m, (text, handle) in enumerate(zip(legend.get_texts(), legend.legend_handles)):  # ids for SVG (the HTML report)
         text.set_gid(f"legend{m}-text")
         handle.set_gid(f"legend{m}-line")
