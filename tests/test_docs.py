@@ -56,3 +56,4 @@ def test_docs_describe_the_software_not_its_history():
     for path in [Path("README.md"), *sorted(Path("docs").glob("*.md"))]:
         for number, line in enumerate(path.read_text().splitlines(), 1):
             assert not re.search(r"\bissues? #?\d+|\bthis session\b|\bthe issue's\b", line, re.I), f"{path}:{number}: {line}"
+

@@ -266,8 +266,9 @@ def _leaf_fields(cls, prefix=()):
             yield from _leaf_fields(inner, prefix + (name,))
 
 
+# angles in radians (README: one convention): no unit is "deg"
 UNITS = {"-", "count", "text", "m", "kg", "kg/m", "kg m", "kg m^2", "N", "N m^2", "N, N m, N m^2", "Hz", "rev/min",
-         "m/s", "kg/m^3", "deg", "1/rad", "chord fraction", "fraction of the semi-span"}
+         "m/s", "kg/m^3", "rad", "1/rad", "chord fraction", "fraction of the semi-span"}
 
 
 def test_every_field_states_its_unit():
@@ -277,3 +278,19 @@ def test_every_field_states_its_unit():
         assert info.description and ";" in info.description, path
         assert unit_of(info) in UNITS, (path, unit_of(info))
         assert field_info(path) is not None, path
+
+
+def test_material_frame_rotation_is_in_radians_and_the_old_degree_key_is_refused():
+    # Every angle of the model file is in radians. The former key `rotation` held degrees: it is
+    # refused with the conversion rather than read as radians (5 deg would silently become 286 deg).
+    data = example()
+    data["wing"]["material_frame"] = {"rotation": [5.0, 0.0, 0.0]}
+    with pytest.raises(ModelError, match=r"wing\.material_frame\.rotation: value \[5.0, 0.0, 0.0\]: replaced by "
+                                         r"rotation_rad, in radians .* pi/180") as caught:
+        model_from_data(data)
+    assert len(caught.value.problems) == 1
+    data["wing"]["material_frame"] = {"rotation_rad": [7.0, 0.0, 0.0]}  # more than a full turn
+    with pytest.raises(ModelError, match=r"rotation_rad: .* must be <= 2 pi"):
+        model_from_data(data)
+    data["wing"]["material_frame"] = {"rotation_rad": [0.0, 0.0, 6.28]}
+    assert model_from_data(data).wing.material_frame.rotation_rad == (0.0, 0.0, 6.28)

@@ -1,5 +1,7 @@
 """Finite-volume beam element: invariants, analytic cantilever solutions, coupled sections."""
 
+import math
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -197,7 +199,7 @@ def test_material_frame_rotation_rotates_the_law():
     base = {k: v for k, v in UNIFORM.items() if k not in ("bending_stiffness", "torsional_stiffness")}
     law = np.diag([1e9, 1e9, 1e9, 2e5, 7e5, 3.5e7])
     swapped = np.diag([1e9, 1e9, 1e9, 2e5, 3.5e7, 7e5])
-    rotated = WingStructure(Wing(**base, stiffness_matrix=law.tolist(), material_frame={"rotation": [90, 0, 0]}))
+    rotated = WingStructure(Wing(**base, stiffness_matrix=law.tolist(), material_frame={"rotation_rad": [math.pi / 2, 0, 0]}))
     plain = WingStructure(Wing(**base, stiffness_matrix=swapped.tolist()))
     np.testing.assert_allclose(rotated.stiffness, plain.stiffness, atol=1e-6 * np.abs(plain.stiffness).max())
 

@@ -255,7 +255,7 @@ def unit_of(info) -> str:
     return text.split(";", 1)[0].strip() if ";" in text else "-"
 
 
-_SYMBOLS = {"m", "kg", "kg/m", "kg m", "kg m^2", "N", "N m^2", "N, N m, N m^2", "Hz", "rev/min", "m/s", "kg/m^3", "deg", "1/rad"}
+_SYMBOLS = {"m", "kg", "kg/m", "kg m", "kg m^2", "N", "N m^2", "N, N m, N m^2", "Hz", "rev/min", "m/s", "kg/m^3", "rad", "1/rad"}
 
 
 def _with_unit(rule: str, info) -> str:

@@ -16,8 +16,9 @@ from dpflutter.model.schema import Model
 
 INTRO = """# Model file reference
 
-A model file is YAML (or JSON) with the sections below. Units are SI; chord and span positions
-are fractions. Unknown keys are errors. A "[root, tip]" value varies linearly along the span.
+A model file is YAML (or JSON) with the sections below. Units are SI, angles in radians; the
+exceptions are stated with their keys: frequencies in Hz and rotor speeds in rev/min. Chord and
+span positions are fractions. Unknown keys are errors. A "[root, tip]" value varies linearly along the span.
 Frames and sign conventions: `theory.md`. Generated from `src/dpflutter/model/schema.py` by
 `python -m dpflutter.model.reference`; do not edit by hand.
 """

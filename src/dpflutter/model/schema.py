@@ -316,17 +316,29 @@ class PointMass(Strict):
 class MaterialFrame(Strict):
     """Orientation and offset of the material frame in which the 6x6 law is given (paper Eqs. 7-11)."""
 
-    rotation: Annotated[tuple[float, float, float], BeforeValidator(_vector(3, "[rx, ry, rz]"))] = Field(
+    rotation_rad: Annotated[tuple[float, float, float], BeforeValidator(_vector(3, "[rx, ry, rz]"))] = Field(
         (0.0, 0.0, 0.0),
-        description="deg; rotation vector (axis times angle) of the material frame relative to the section frame.",
+        description="rad; rotation vector (axis times angle) of the material frame relative to the section frame, "
+        "angle at most 2 pi.",
     )
     offset_aft: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; material-frame origin aft of the elastic axis.")
     offset_up: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; material-frame origin above the elastic axis.")
 
+    @model_validator(mode="before")
+    @classmethod
+    def _degrees(cls, data: Any) -> Any:
+        """The key ``rotation`` (degrees) became ``rotation_rad``: refuse it with the conversion, never reread it."""
+        if isinstance(data, dict) and "rotation" in data:
+            raise problems_error([(("rotation",), data["rotation"],
+                                   "replaced by rotation_rad, in radians like every angle of the model file: "
+                                   "multiply the degrees by pi/180 (90 deg = 1.5708 rad)")])
+        return data
+
     @model_validator(mode="after")
     def _check(self) -> "MaterialFrame":
-        if math.hypot(*self.rotation) > 360.0:
-            raise problems_error([(("rotation",), list(self.rotation), "the rotation angle (length of the vector) must be <= 360 deg")])
+        if math.hypot(*self.rotation_rad) > 2 * math.pi:
+            raise problems_error([(("rotation_rad",), list(self.rotation_rad),
+                                   "the rotation angle (length of the vector) must be <= 2 pi = 6.2832 rad")])
         return self
 
 

@@ -124,7 +124,7 @@ class WingSections:
 
     def material_rotation(self) -> np.ndarray:
         """Material frame (3, 3): columns are the material axes in global components (Eq. 7)."""
-        return SECTION_FRAME @ rotation_matrix(np.radians(self.wing.material_frame.rotation))
+        return SECTION_FRAME @ rotation_matrix(self.wing.material_frame.rotation_rad)
 
     def material_offset(self) -> np.ndarray:
         """Material-frame origin relative to the elastic axis, in material axes, m."""

@@ -30,7 +30,7 @@ wing:
   shear_stiffness: null
   stiffness_matrix: null
   material_frame:
-    rotation:
+    rotation_rad:
     - 0.0
     - 0.0
     - 0.0

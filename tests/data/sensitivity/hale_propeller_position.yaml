@@ -26,7 +26,7 @@ wing:
   shear_stiffness: null
   stiffness_matrix: null
   material_frame:
-    rotation:
+    rotation_rad:
     - 0.0
     - 0.0
     - 0.0
