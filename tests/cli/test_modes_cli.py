@@ -19,8 +19,8 @@ def test_modes_prints_a_readable_table():
     result = run("modes", EXAMPLE)
     assert result.exit_code == 0
     lines = result.output.splitlines()
-    assert "frequency (Hz)" in lines[1]
-    assert "1st bending" in lines[2]
+    assert "frequency (Hz)" in lines[2]
+    assert "1st bending" in lines[3]
 
 
 def test_modes_json_has_ascending_natural_frequencies():

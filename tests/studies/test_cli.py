@@ -2,6 +2,7 @@
 
 import csv
 import json
+import re
 import subprocess
 import sys
 
@@ -22,7 +23,7 @@ def test_sweep_outputs(small_file, subprocess_env, tmp_path):
     assert (tmp_path / "sweep_propellers-0-span-position.png").stat().st_size > 0
     table = run(subprocess_env, "sweep", small_file, "--param", "wing.bending_stiffness", "--values", "6e5",
                 "--no-progress")
-    assert table.returncode == 0 and "critical (m/s)" in table.stdout and "600000" in table.stdout
+    assert table.returncode == 0 and re.search(r"critical .*\n.* m/s", table.stdout) and "600000" in table.stdout
 
 
 def test_sweep_errors_are_one_line(small_file, subprocess_env):

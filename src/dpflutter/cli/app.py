@@ -36,6 +36,22 @@ class Group(click.Group):
             return None
         return import_module(f"dpflutter.cli.{name}").command
 
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        """``--debug`` may stand anywhere on the line (``dpflutter flutter m.yaml --debug``)."""
+        end = args.index("--") if "--" in args else len(args)  # after '--' everything is an argument
+        if "--debug" in args[:end]:
+            args = ["--debug"] + [a for a in args[:end] if a != "--debug"] + args[end:]
+        return super().parse_args(ctx, args)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        """Each command with its whole first sentence, wrapped, never cut with '...'."""
+        rows = []
+        for name in self.list_commands(ctx):
+            command = self.get_command(ctx, name)
+            rows.append((name, " ".join((command.help or "").split("\n\n")[0].split())))
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
     def invoke(self, ctx: click.Context):
         _print_notes()
         try:
@@ -82,10 +98,10 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("--debug", is_flag=True, help="Show tracebacks for errors.")
+@click.option("--debug", is_flag=True, help="Show tracebacks for errors (anywhere on the command line).")
 @click.version_option(package_name="dpflutter")
 def cli(debug: bool) -> None:
-    """dpflutter: aeroelastic stability of distributed-propulsion wings (SI units throughout)."""
+    """dpflutter: aeroelastic stability of distributed-propulsion wings (SI units; frequencies in Hz, rotor speeds in rev/min)."""
 
 
 def main() -> None:

@@ -6,7 +6,7 @@ import click
 
 from dpflutter.cli.options import (
     wrote,
-    case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, plot_option,
+    case_option, echo_json, width, echo_study_footer, execution_options, json_option, load, model_argument, plot_option,
 )
 from dpflutter.io.tables import study_text
 from dpflutter.studies.layouts import PLACEMENTS, layouts, parse_engines
@@ -41,5 +41,14 @@ def command(model_file, engines_text, placement, clearance, tip_mach, case, as_j
     if as_json:
         echo_json(result.as_dict())
         return
-    click.echo(f"{model.name}: {placement} layouts, tip Mach {tip_mach:g} (case {case})")
-    click.echo(study_text(result.to_dataframe(), ["engines", "diameter", "rpm"]))
+    click.echo(model.name)
+    click.echo(f"{placement} layouts, tip Mach {tip_mach:g}, case {case}")
+    frame = result.to_dataframe()
+    semi_span = model.wing.semi_span
+
+    def where(i: int) -> list[str]:
+        stations = ", ".join(f"{semi_span * s:.2f}" for s in frame["span_positions"].iloc[i])
+        return [f"engines at {stations} m from the root (semi-span {semi_span:g} m)"]
+
+    click.echo(study_text(frame, ["engines"], model.analysis.speed_tolerance, width(),
+                          extra={"diameter": ("m", 3), "rpm": ("rev/min", 0)}, notes=where))

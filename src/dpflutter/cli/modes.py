@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option
+from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option, last_column
 from dpflutter.structure.modes import Modes
 
 
@@ -41,7 +41,8 @@ def command(model_file: str, case: str, count: int, as_json: bool, plot_dir: str
             }
         )
         return
-    click.echo(f"{model.name}  ({case}, in vacuo, {model.wing.elements} elements, {system.n} DOFs)")
-    click.echo(f"{'mode':>4}  {'frequency (Hz)':>14}  description")
+    click.echo(model.name)
+    click.echo(f"{case}, in vacuo, {model.wing.elements} elements, {system.n} DOFs")
+    click.echo(f"{'mode':>4}  {'frequency (Hz)':>14}  shape")
     for i in range(min(count, modes.frequencies_hz.size)):
-        click.echo(f"{i + 1:>4}  {modes.frequencies_hz[i]:>14.3f}  {modes.descriptions[i]}")
+        click.echo(last_column(f"{i + 1:>4}  {modes.frequencies_hz[i]:>14.3f}  ", modes.descriptions[i]))

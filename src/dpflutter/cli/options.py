@@ -8,6 +8,7 @@ import shutil
 
 import click
 
+from dpflutter.io.tables import wrap_terms
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES
 
@@ -91,15 +92,5 @@ def width() -> int:
 
 
 def last_column(prefix: str, text: str) -> str:
-    """``prefix`` + ``text``, the text wrapped under itself to fit :func:`width`.
-
-    A mode name breaks only between its terms (``60 % 1st torsion + 24 % prop 0 pitch``).
-    """
-    room = max(20, width() - len(prefix))
-    lines: list[str] = []
-    for term in text.split(" + "):
-        if lines and len(lines[-1]) + 3 + len(term) <= room:
-            lines[-1] += " + " + term
-        else:
-            lines.append(("+ " if lines else "") + term)
-    return prefix + ("\n" + " " * len(prefix)).join(lines)
+    """``prefix`` + ``text``, the text wrapped under itself to fit :func:`width` (:func:`wrap_terms`)."""
+    return wrap_terms(prefix, text, width())

@@ -7,7 +7,7 @@ import click
 from dpflutter.cli.options import (
     wrote,
     case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, netcdf_option,
-    plot_option, write_netcdf,
+    plot_option, width, write_netcdf,
 )
 from dpflutter.errors import StudyError
 from dpflutter.io.tables import study_csv, study_text
@@ -50,5 +50,6 @@ def command(model_file, params, values, case, as_json, csv_file, netcdf_file, pl
     if as_json:
         echo_json(result.as_dict())
         return
-    click.echo(f"{model.name}  (case {case}, {len(frame)} points)")
-    click.echo(study_text(frame, list(result.params)))
+    click.echo(model.name)
+    click.echo(f"case {case}, {len(frame)} points")
+    click.echo(study_text(frame, list(result.params), model.analysis.speed_tolerance, width()))
