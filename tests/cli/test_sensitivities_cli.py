@@ -28,17 +28,22 @@ def test_json_has_the_issue_keys_and_the_api_values():
     assert data["critical_speed"] == pytest.approx(api.quantity("critical_speed"), rel=1e-12)
 
 
-def test_table_ranks_by_elasticity_and_plot_is_written(tmp_path):
+def test_table_ranks_by_the_scaled_derivative_and_plot_is_written(tmp_path):
     out = run("--all", "--plot", str(tmp_path))
     assert out.exit_code == 0, out.output
     rows = [line.split()[0] for line in out.stdout.splitlines() if line.startswith(("wing.", "propellers[", "flight."))]
     api = dpflutter.sensitivities(dpflutter.load_model(EXAMPLE), rows)
-    sizes = [abs(api.elasticity(p, "critical_speed")) for p in rows]
+    sizes = [abs(api.scaled(p, "critical_speed")) for p in rows]
     # the API recomputes the derivatives in another run: central differences of assembled matrices
     # agree with the CLI's to ~1e-8 of the largest elasticity, so near-ties (and the fields without
     # effect, elasticity ~1e-10) may swap at that level only
     slack = 1e-6 * max(sizes)
-    assert all(a >= b - slack for a, b in zip(sizes, sizes[1:])) and rows[0] == "wing.semi_span"
+    assert all(a >= b - slack for a, b in zip(sizes, sizes[1:]))
+    # the frame offset at 0 m moves the divergence by -300 m/s per m: per 1 % of the mean chord it
+    # ranks first (its elasticity is 0); the largest elasticity, the semi-span's, comes next
+    assert rows[:2] == ["wing.material_frame.offset_aft", "wing.semi_span"]
+    assert api.elasticity(rows[0], "critical_speed") == 0.0
+    assert " -0 " not in out.stdout and " -0.000" not in out.stdout and "-0\n" not in out.stdout
     assert (tmp_path / "sensitivities_coupled.png").stat().st_size > 10_000
 
 
@@ -67,10 +72,33 @@ def test_all_leaves_a_refused_field_out_and_keeps_the_others(refuse_field):
     out = run("--all", "--json")
     assert out.exit_code == 0, out.output
     data = json.loads(out.stdout)
-    assert data["refused"] == {"wing.chord[1]": message}
+    assert data["refused"]["wing.chord[1]"] == message
     fields = continuous_fields(dpflutter.load_model(EXAMPLE))
     assert set(data["derivatives"]) == set(fields) - {"wing.chord[1]"}
     assert "left out, no derivative: wing.chord[1]" in out.stderr
     table = run("--all")
-    assert table.exit_code == 0 and "left out (no derivative here): wing.chord[1]" in table.stdout
+    assert table.exit_code == 0 and "left out (no derivative here):\n" in table.stdout and "\n    wing.chord[1]: " in table.stdout
     assert run("--param", "wing.chord[1]").exit_code == 2  # asked for by name, it is an error
+
+
+def test_unset_fields_are_refused_with_advice_that_fits_each_case():
+    # --all lists every unset field under "refused"; each reason says what the field is
+    data = json.loads(run("--all", "--json").stdout)
+    refused = data["refused"]
+    assert "flight.altitude instead" in refused["flight.density"]  # exclusive alternatives
+    assert "propellers[0].advance_ratio instead" in refused["propellers[0].rpm"]
+    assert "wing.radius_of_gyration instead" in refused["wing.torsional_inertia"]
+    assert "axially rigid (an exact constraint" in refused["wing.axial_stiffness"]  # rigid: no number
+    assert "computed from other fields (2/9 m_rotor R^2" in refused["propellers[0].rotor_polar_inertia"]
+    asked = run("--param", "propellers[0].rpm")
+    assert asked.exit_code == 2 and asked.stderr.strip() == f"error: {refused['propellers[0].rpm']}"
+    # the derivatives are the reduced model's, and say so; --full-order differentiates the full model
+    assert data["basis"]["reduced"] is True
+    assert data["scales"]["wing.material_frame.offset_aft"]["from"].startswith("the mean chord")
+    full = json.loads(run("--param", "wing.torsional_stiffness", "--full-order", "--json").stdout)
+    assert full["basis"]["reduced"] is False
+    # measured on this example: reduced and full critical-speed derivatives of GJ agree to 8e-6 (relative);
+    # 5e-3 bounds "a few parts in a thousand", what the output promises
+    assert full["derivatives"]["wing.torsional_stiffness"]["critical_speed"] == pytest.approx(
+        data["derivatives"]["wing.torsional_stiffness"]["critical_speed"], rel=5e-3)
+    assert "derivatives of the reduced model" in run("--param", "wing.torsional_stiffness").stdout

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import shutil
+import textwrap
 
 import click
 
@@ -94,3 +95,8 @@ def width() -> int:
 def last_column(prefix: str, text: str) -> str:
     """``prefix`` + ``text``, the text wrapped under itself to fit :func:`width` (:func:`wrap_terms`)."""
     return wrap_terms(prefix, text, width())
+
+
+def paragraph(prefix: str, text: str) -> str:
+    """Prose after ``prefix``, wrapped under itself to fit :func:`width`."""
+    return textwrap.fill(text, width(), initial_indent=prefix, subsequent_indent=" " * len(prefix))

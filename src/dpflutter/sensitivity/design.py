@@ -13,12 +13,12 @@ not N analyses (benchmarks/sensitivities.py).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Iterable
 
 import numpy as np
 
-from dpflutter.analysis.basis import prepare
+from dpflutter.analysis.basis import BasisChoice, prepare
 from dpflutter.analysis.fast import search
 from dpflutter.analysis.problem import Problem
 from dpflutter.analysis.result import FlutterResult
@@ -28,6 +28,8 @@ from dpflutter.errors import StudyError
 from dpflutter.model.schema import Model
 from dpflutter.sensitivity.fields import MatrixSlope, matrix_slope
 from dpflutter.sensitivity.onsets import Onset, OnsetSlope, Slope, combine, design_onsets, onset_slope, smooth_minimum
+from dpflutter.sensitivity.scales import field_scale
+from dpflutter.sensitivity.unset import unset_advice, unset_fields
 from dpflutter.studies.paths import check_path, value_of
 
 #: The quantities differentiated, as named in the JSON: (key, onset kinds, what of the onset).
@@ -59,6 +61,10 @@ class Sensitivities:
     onset_slopes: dict[str, list[OnsetSlope]] = field(default_factory=dict)  # per field, one per onset
     #: fields left out because no derivative can be taken there, with why (``skip_refused``)
     refused: dict[str, str] = field(default_factory=dict)
+    #: per field, the scale that ranks it and where it comes from (:mod:`dpflutter.sensitivity.scales`)
+    scales: dict[str, tuple[float, str]] = field(default_factory=dict)
+    #: the reduced basis the derivatives were taken on (None: not known, e.g. a caller's own problem)
+    basis: BasisChoice | None = None
 
     def smooth_critical(self, rho: float) -> tuple[float | None, dict[str, float]]:
         """The onsets' smooth minimum speed (m/s; :func:`~dpflutter.sensitivity.onsets.smooth_minimum`,
@@ -95,11 +101,20 @@ class Sensitivities:
         d, v = self.derivative(path, key), self.quantity(key)
         return None if d is None or not v else d * self.values[path] / v
 
-    def ranked(self) -> list[str]:
-        """The fields by decreasing |elasticity| of the critical speed (where it has none: of the
-        flutter, then the divergence speed; fields with none of them last)."""
+    def scaled(self, path: str, key: str) -> float | None:
+        """% change of the speed ``key`` for a change of the field by 1 % of its scale s: (s / V) dV/dp.
+
+        s is the field's |value| (so this is the elasticity), or where the value is 0 a typical
+        size (:mod:`dpflutter.sensitivity.scales`); None where the speed has no derivative."""
+        d, v = self.derivative(path, key), self.quantity(key)
+        return None if d is None or not v else d * self.scales[path][0] / v
+
+    def ranked(self, key: str | None = None) -> list[str]:
+        """The fields by decreasing |scaled derivative| (:meth:`scaled`) of the speed ``key``; by
+        default of the critical speed (where it has none: of the flutter, then the divergence
+        speed). Fields without one last."""
         def size(path):
-            values = [self.elasticity(path, key) for key in SPEEDS]
+            values = [self.scaled(path, k) for k in ((key,) if key else SPEEDS)]
             return -next((abs(v) for v in values if v is not None), -1.0)
 
         return sorted(self.values, key=size)
@@ -126,6 +141,10 @@ class Sensitivities:
             "values": dict(self.values),
             "derivatives": {path: {key: s.value for key, s in row.items()} for path, row in self.slopes.items()},
             "elasticities": {path: {key: self.elasticity(path, key) for key in SPEEDS} for path in self.slopes},
+            "scales": {path: {"scale": s, "from": why} for path, (s, why) in self.scales.items()},
+            "scaled": {path: {key: self.scaled(path, key) for key in SPEEDS} for path in self.slopes},
+            "ranked": self.ranked(),
+            "basis": None if self.basis is None else self.basis.as_dict(),
             "one_sided": {path: row for path, row in one_sided.items() if row},
             "refused": dict(self.refused),
             "warnings": list(self.warnings),
@@ -144,11 +163,19 @@ def sensitivities(model: Model, params: Iterable[str], case: str = "coupled", sk
     """
     params = list(dict.fromkeys(params))
     data = model.model_dump(mode="json")
+    unset = set(unset_fields(model))
+    refused = {}
     for path in params:
         check_path(model, path, data)
+        if path in unset:  # no number to change: say why this one is unset, and what to do
+            if not skip_refused:
+                raise StudyError(unset_advice(model, path))
+            refused[path] = unset_advice(model, path)
+            continue
         value_of(data, path)
-    problem, _, result = prepare(model, case, searched=True)  # the basis the analysis itself would use
-    return differentiate(problem, params, data, result=result, skip_refused=skip_refused)
+    problem, choice, result = prepare(model, case, searched=True)  # the basis the analysis itself would use
+    found = differentiate(problem, [p for p in params if p not in refused], data, result=result, skip_refused=skip_refused)
+    return replace(found, refused=refused | found.refused, basis=choice)
 
 
 @small_problem_threads
@@ -190,7 +217,8 @@ def differentiate(
             low = min((o.speed for o, _ in mine), default=None)
             row[key] = combine([(o, s) for o, s in mine if o.speed <= low + tolerance], what)
         slopes[path] = row
-    return Sensitivities(result, onsets, values, slopes, warnings + _switch_warnings(slopes), onset_slopes, refused)
+    scales = {path: field_scale(problem.model, path, value) for path, value in values.items()}
+    return Sensitivities(result, onsets, values, slopes, warnings + _switch_warnings(slopes), onset_slopes, refused, scales)
 
 
 def _switch_warnings(slopes: dict[str, dict[str, Slope]]) -> list[str]:

@@ -212,6 +212,11 @@ def continuous_fields(model: Model) -> list[str]:
 def field_unit(model: Model, path: str) -> str:
     """The unit of the field ``path`` as the schema states it (the description before its first ';':
     ``N m^2``, ``kg``, ``-``, ``fraction of the semi-span``, ...)."""
+    return field_description(model, path).split(";")[0]
+
+
+def field_description(model: Model, path: str) -> str:
+    """The schema's description of the field ``path`` (its unit, then what it is)."""
     node: Any = model
     owner, name = None, None
     for part in parse_path(path):
@@ -220,5 +225,4 @@ def field_unit(model: Model, path: str) -> str:
             node = getattr(node, part)
         elif isinstance(node, (list, tuple)):
             node = node[part]
-    description = type(owner).model_fields[name].description or "-"
-    return description.split(";")[0]
+    return type(owner).model_fields[name].description or "-"
