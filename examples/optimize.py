@@ -1,13 +1,15 @@
 """Softest engine mounts of a six-propeller wing that keep it free of flutter and divergence up to a required speed.
 
     pip install ".[mdo]"
-    python examples/optimize.py                       # prints the run; writes docs/figures/optimization_history.png
+    python examples/optimize.py                       # one line per SLSQP iteration on stderr, then the result
     python examples/optimize.py --json result.json    # also the optimum as JSON
+    python examples/optimize.py --figure docs/figures/optimization_history.png   # and the history figure
 
 The wing is the bundled P2006T with its propeller replaced by six scaled copies, evenly along the
 span (``dpflutter layouts``' uniform layout: same total disc area, masses and lengths scaled as in
 the paper's Figs. 8-9). Its mounts (7 Hz pitch and yaw, Table 2) let it whirl-flutter at 125.6 m/s.
-Design variables: the non-rotating pitch and yaw frequencies of each mount (12, 3-15 Hz). Objective:
+Design variables: one non-rotating mount frequency per propeller, its pitch and yaw frequency
+alike (6 variables, 3-12 Hz, start 10 Hz). Objective:
 the total mount stiffness sum(K_theta + K_psi), K = I_n (2 pi f)^2 (the softest mounts isolate
 the motors' vibration best and weigh least). Constraint: the KS aggregate of the damping of every
 root up to the required speed (:class:`dpflutter.mdo.FlutterComponent`) <= 0, i.e. no flutter and
@@ -92,11 +94,13 @@ def build(model: dpflutter.Model) -> tuple[om.Problem, list[str], dict]:
 
 
 class LoggedFlutter(FlutterComponent):
-    """The flutter component, keeping its outputs at every design the driver evaluates."""
+    """The flutter component, keeping its outputs at every design the driver evaluates and
+    printing one line per SLSQP iteration on stderr (the run takes minutes)."""
 
     def initialize(self):
         super().initialize()
         self.history: list[dict] = []
+        self.started = time.perf_counter()
 
     def compute(self, inputs, outputs):
         super().compute(inputs, outputs)
@@ -106,6 +110,10 @@ class LoggedFlutter(FlutterComponent):
     def compute_partials(self, inputs, partials):
         super().compute_partials(inputs, partials)
         self.history[-1]["iterate"] = True  # SLSQP asks for gradients at its iterates, not at line-search trials
+        last, count = self.history[-1], sum(h["iterate"] for h in self.history)
+        print(f"iteration {count:3d}: critical {last['critical_speed']:7.2f} m/s, damping KS {last['damping_ks']:+.2e}, "
+              f"mounts {' '.join(f'{f:.2f}' for f in last['frequencies'][::2])} Hz "
+              f"({len(self.history)} evaluations, {time.perf_counter() - self.started:.0f} s)", file=sys.stderr, flush=True)
 
 
 def verify(model: dpflutter.Model) -> dict:
@@ -147,7 +155,8 @@ def plot(history: list[dict], path: Path) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=None, help="also write the optimum as JSON")
-    parser.add_argument("--figure", type=Path, default=FIGURE)
+    parser.add_argument("--figure", type=Path, default=None,
+                        help=f"write the history figure there (the docs' is {FIGURE.relative_to(ROOT)})")
     args = parser.parse_args()
     base = layout_model(dpflutter.load_model(EXAMPLE), ENGINES)
     fields = design_fields(ENGINES)
@@ -180,7 +189,8 @@ def main() -> None:
         "baseline_7hz_mount_stiffness_kNm_per_rad": _stiffness(base, fields),
         "required_speed": REQUIRED_SPEED,
     }
-    plot(history, args.figure)
+    if args.figure:
+        plot(history, args.figure)
     print(json.dumps(report, indent=2))
     if args.json:
         args.json.write_text(json.dumps(report, indent=2))
