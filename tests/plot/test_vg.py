@@ -1,4 +1,4 @@
-"""V-g plots (issue 10, item 6): the g axis shows every mode's range; coincident onsets stay legible.
+"""V-g plots: the g axis shows every mode's range; coincident onsets stay legible.
 
 Truths are properties of the figure itself: the axis limits contain every plotted g, and two
 onsets 0.2 m/s apart (the P2006T clean wing: divergence 150.5, flutter 150.7 m/s) each get
@@ -36,11 +36,14 @@ def test_g_axis_holds_every_mode_and_coincident_onsets_are_separate():
     tags = [t for t in ax_g.texts if t.get_text() in ("1", "2")]
     assert sorted(t.get_text() for t in tags) == ["1", "2"]
     assert tags[0].xyann[1] != tags[1].xyann[1]  # stacked, not on top of each other
+    # the flutter onset is marked where its mode's curve crosses g = 0; a divergence is a real root,
+    # on no curve of this plot: its line and tag only here, its root in the root locus plot
     markers = [line for line in ax_g.lines if line.get_marker() in ("o", "s")]
-    assert sorted(m.get_marker() for m in markers) == ["o", "s"]
-    square = next(m for m in markers if m.get_marker() == "s")
-    circle = next(m for m in markers if m.get_marker() == "o")
-    assert square.get_markerfacecolor() == "none" and square.get_markersize() > circle.get_markersize()
+    assert [m.get_marker() for m in markers] == ["o"]
+    handles = ax_f.get_legend().legend_handles
+    square, circle = handles[0], handles[1]
+    assert square.get_marker() == "s" and square.get_markerfacecolor() == "none"
+    assert square.get_markersize() > circle.get_markersize()
     entries = [t.get_text() for t in ax_f.get_legend().get_texts()]
     assert entries[0].startswith("1  divergence: 150.5") and entries[1].startswith("2  flutter: 150.7")
     assert ax_f.get_legend().get_title().get_text() == "critical: 150.5 m/s (divergence)"

@@ -32,7 +32,8 @@ def command(model_file: str, case: str, as_json: bool, plot_dir: str | None, csv
     if plot_dir:
         from dpflutter.plot.vg import write_vg
 
-        wrote(write_vg(result, plot_dir))
+        for path in write_vg(result, plot_dir):
+            wrote(path)
     if csv_file:
         from dpflutter.io.tables import flutter_csv
 

@@ -14,13 +14,14 @@ def write_convergence(study, directory: str | Path, name: str = "") -> Path:
     finest = study.frequencies_hz[-1]
     for k, label in enumerate(study.descriptions):
         ax.plot(study.elements, study.frequencies_hz[:, k], marker="o", label=f"{label} ({finest[k]:.2f} Hz)")
-        ax_rel.semilogy(study.elements, abs(study.frequencies_hz[:, k] / finest[k] - 1) * 100, marker="o")
+        # the finest mesh itself differs by 0 from itself: no point of a log axis
+        ax_rel.semilogy(study.elements[:-1], abs(study.frequencies_hz[:-1, k] / finest[k] - 1) * 100, marker="o")
     ax.set_xlabel("number of beam elements")
     ax.set_ylabel("natural frequency (Hz)")
-    ax.set_title(f"{name}: clean-wing natural frequencies")
+    fig.suptitle(f"{name}\nclean-wing natural frequencies against the mesh (paper Fig. 5)", fontsize=10)
     ax.legend(fontsize=7)
     ax_rel.set_xlabel("number of beam elements")
-    ax_rel.set_ylabel("difference from the finest mesh (%)")
+    ax_rel.set_ylabel(f"difference from {study.elements[-1]} elements (%)")
     for a in (ax, ax_rel):
         a.grid(alpha=0.3)
     fig.tight_layout()

@@ -45,7 +45,7 @@ def sweep_figure(result, name: str):
     if len(result.params) == 1:
         fig, ax = plt.subplots(figsize=(8, 5))
         _speed_curves(ax, result.values[0], critical, kinds, result.grid("flutter_speed"), result.grid("divergence_speed"))
-        ax.set_xlabel(result.params[0])
+        ax.set_xlabel(axis_label(result.params[0]))
     elif len(result.params) == 2:
         fig, ax = plt.subplots(figsize=(8, 6))
         x, y = np.meshgrid(result.values[0], result.values[1], indexing="ij")
@@ -57,14 +57,24 @@ def sweep_figure(result, name: str):
             if pick.any():
                 ax.scatter(x[pick], y[pick], s=10, color=style["color"], marker=style["marker"],
                            label=f"{kind or 'none in range'}", clip_on=False, zorder=3)
-        ax.set_xlabel(result.params[0])
-        ax.set_ylabel(result.params[1])
+        ax.set_xlabel(axis_label(result.params[0]))
+        ax.set_ylabel(axis_label(result.params[1]))
         ax.legend(fontsize=8, title="critical type", loc="best")
     else:
         raise StudyError(f"--plot draws 1 or 2 parameters, this sweep has {len(result.params)}")
-    ax.set_title(f"{name}: critical speed ({result.case})")
+    ax.set_title(f"{name}\ncritical speed, case {result.case}", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def axis_label(path: str) -> str:
+    """A swept field's axis label: its path and its unit from the schema (``propellers[0].span_position
+    (fraction of the semi-span)``, ``wing.torsional_stiffness (N m^2)``)."""
+    from dpflutter.model.load import field_info, unit_of
+    from dpflutter.studies.paths import parse_path
+
+    unit = unit_of(field_info(tuple(p for p in parse_path(path) if not isinstance(p, int))))
+    return path if unit in ("-", "") else f"{path} ({unit})"
 
 
 def write_sweep(result, directory: str | Path, name: str) -> Path:
@@ -95,7 +105,6 @@ def _planform(ax, model) -> None:
         ax.add_patch(Circle((y, plane - p.diameter / 2), p.diameter / 2, facecolor="tab:blue", alpha=0.25,
                             edgecolor="tab:blue"))
     ax.set_aspect("equal")
-    ax.invert_yaxis()
     ax.set_xlim(-0.2, span + 0.2)
     ax.set_ylabel("x aft (m)")
 
@@ -108,7 +117,12 @@ def layouts_figures(result, name: str):
         d, rpm = model.propellers[0].diameter, model.propellers[0].rpm
         ax.set_title(f"{n} engine{'s' if n > 1 else ''}: D = {d:.3f} m, {rpm:.0f} rpm", fontsize=9)
     axes[-1, 0].set_xlabel("y outboard (m)")
-    plans.suptitle(f"{name}: {result.placement} layouts (discs folded into the plan)")
+    # one x aft range for every panel: equal aspect then gives each the same width, so the span axes line up
+    low = min(ax.dataLim.y0 for ax in axes[:, 0]) - 0.1
+    high = max(ax.dataLim.y1 for ax in axes[:, 0]) + 0.1
+    for ax in axes[:, 0]:
+        ax.set_ylim(high, low)  # x aft points down: the leading edge and the discs above
+    plans.suptitle(f"{name}\n{result.placement} layouts (discs folded into the plan)", fontsize=10)
     plans.tight_layout()
 
     speeds, ax = plt.subplots(figsize=(7, 5))
@@ -120,7 +134,7 @@ def layouts_figures(result, name: str):
     )
     ax.set_xticks(result.engines)
     ax.set_xlabel("number of engines per semi-span")
-    ax.set_title(f"{name}: {result.placement} layouts ({result.case})")
+    ax.set_title(f"{name}\n{result.placement} layouts, case {result.case}", fontsize=10)
     speeds.tight_layout()
     return plans, speeds
 

@@ -9,12 +9,14 @@ separate, readable marks and notes.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.lines import Line2D
 
+from dpflutter.io.tables import wrap_terms
 from dpflutter.plot import write_figure
 
 CASE_TITLES = {
@@ -72,14 +74,17 @@ def vg_figure(result):
         if not below:  # a crossing below the range is in the notes only: the axes show the range
             for ax in (ax_g, ax_f):
                 ax.axvline(crossing.speed, zorder=1 if flutter else 0.5, **line)
-            for ax, y in [(ax_g, 0.0)] + ([(ax_f, crossing.frequency_hz)] if flutter else []):
-                ax.plot(crossing.speed, y, ls="none", zorder=5 if flutter else 4, **mark)
+            if flutter:  # where the mode's curves cross g = 0; a divergence is a real root, on no curve here
+                for ax, y in ((ax_g, 0.0), (ax_f, crossing.frequency_hz)):
+                    ax.plot(crossing.speed, y, ls="none", zorder=5, **mark)
         text = f"{k}  {crossing.kind}: {crossing.speed:.1f} m/s" + (" (below the range)" if below else "")
         if flutter:
             text += f"\n    {crossing.frequency_hz:.2f} Hz, mode {crossing.mode + 1}"
+        else:
+            text += "\n    a real root crosses 0 (root locus plot)"
         name = result.crossing_name(crossing)
         if name:
-            text += f"\n    shape at onset: {name}"
+            text += "\n    shape at onset: " + "\n        ".join(wrap_terms("", name, 46).split("\n"))
         keys.append(Line2D([], [], label=text, **(line | mark)))
     span = float(result.speeds[-1] - result.speeds[0]) or 1.0
     _onset_tags(ax_g, [(k, c.speed) for k, c in enumerate(onsets, 1) if not result.below_range(c)], span)
@@ -89,7 +94,8 @@ def vg_figure(result):
     ax_g.set_ylabel("damping g = 2 Re(s)/|s|  (> 0 unstable)")
     ax_f.set_ylabel("frequency (Hz)")
     ax_f.set_xlabel("true airspeed (m/s)")
-    ax_g.set_title(f"{result.name}\n{CASE_TITLES.get(result.case, result.case)}, rho = {result.density:.4f} kg/m$^3$")
+    ax_g.set_title(f"{textwrap.shorten(result.name, 70)}\n{CASE_TITLES.get(result.case, result.case)}, "
+                   f"rho = {result.density:.4f} kg/m$^3$", fontsize=11)
     legend = ax_g.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="tracked modes (shape at 0 m/s)")
     for m, (text, handle) in enumerate(zip(legend.get_texts(), legend.legend_handles)):  # ids for SVG (the HTML report)
         text.set_gid(f"legend{m}-text")
@@ -100,7 +106,13 @@ def vg_figure(result):
     return fig
 
 
-def write_vg(result, directory: str | Path) -> Path:
-    """Write ``vg_<case>.png`` into ``directory``; return its path."""
-    fig = vg_figure(result)
-    return write_figure(fig, Path(directory) / f"vg_{result.case}.png")
+def write_vg(result, directory: str | Path) -> list[Path]:
+    """Write ``vg_<case>.png``, the root locus ``locus_<case>.png`` and the shape of the mode at each
+    onset (``onset_<case>_<k>_<kind>.png``) into ``directory``; return their paths."""
+    from dpflutter.plot.locus import write_locus
+    from dpflutter.plot.modes import write_onset_shapes
+
+    paths = [write_figure(vg_figure(result), Path(directory) / f"vg_{result.case}.png")]
+    if result.problem is not None:
+        paths += [write_locus(result, directory), *write_onset_shapes(result, directory)]
+    return paths
