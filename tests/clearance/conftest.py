@@ -23,9 +23,10 @@ class Run:
 
 @pytest.fixture(scope="session")
 def example_run(tmp_path_factory) -> Run:
-    """``dpflutter clearance examples/p2006t.yaml --dive-speed 110 --json --report --netcdf --store``."""
+    """``dpflutter clearance examples/p2006t.yaml --dive-speed 110 --altitudes 2440 --json --report --netcdf --store``."""
     out = tmp_path_factory.mktemp("clearance")
     report, netcdf, store = out / "report.html", out / "cases.nc", out / "store.sqlite"
-    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--json", "--report", report,
+    # at the model's own altitude only (the default adds sea level, twice the cases: test_case_matrix.py)
+    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--altitudes", "2440", "--json", "--report", report,
                      "--netcdf", netcdf, "--store", store, "--no-progress")
     return Run(result.exit_code, json.loads(result.stdout), report, netcdf, store, result.stderr)

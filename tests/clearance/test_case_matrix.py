@@ -41,11 +41,24 @@ def test_default_matrix_of_the_example():
     cases = case_matrix(model)
     assert cases[0].name == "nominal" and cases[0].changes == {}
     kinds = [c.kind for c in cases]
-    assert kinds.count("mount stiffness") == 3 and kinds.count("mount failure") == 2
-    assert kinds.count("mount damping") == 1 and "rotational speed" not in kinds  # the file gives J only
-    assert all(name.startswith("propellers[0]: ") for name in [c.name for c in cases[1:]])
+    assert kinds.count("mount stiffness") == 3 * 2 and kinds.count("mount failure") == 2 * 2  # at two altitudes
+    assert kinds.count("mount damping") == 1 * 2 and "rotational speed" not in kinds  # the file gives J only
     assert len({c.name for c in cases}) == len(cases)
     assert [c.failure for c in cases] == [k == "mount failure" for k in kinds]
+    # by default also +-10 % on EI and GJ (23.629(a)(1)) and every case again at ISA sea level
+    tolerances = {c.name: c.changes for c in cases if c.kind == "tolerance" and c.altitude is None}
+    expected = {"wing.bending_stiffness -10 %": ("wing.bending_stiffness", 630000.0),
+                "wing.bending_stiffness +10 %": ("wing.bending_stiffness", 770000.0),
+                "wing.torsional_stiffness -10 %": ("wing.torsional_stiffness", 180000.0),
+                "wing.torsional_stiffness +10 %": ("wing.torsional_stiffness", 220000.0)}  # EI 7e5, GJ 2e5 x (1 -+ 0.1)
+    assert set(tolerances) == set(expected)
+    for name, (path, value) in expected.items():
+        assert tolerances[name] == {path: pytest.approx(value, rel=1e-15)}
+    here = [c for c in cases if c.altitude is None]
+    assert [c.altitude for c in cases] == [None] * len(here) + [0.0] * len(here)
+    assert [c.name for c in cases[len(here):]] == [f"{c.name} at 0 m" for c in here]
+    only_here = case_matrix(model, altitudes=[model.flight.altitude])  # the model's own altitude: no repeat
+    assert [c.name for c in only_here] == [c.name for c in here]
 
 
 def test_degraded_mount_halves_the_assembled_stiffness():
@@ -148,8 +161,9 @@ def test_cases_run_on_dask_like_serially(tmp_path, monkeypatch):
     data["wing"]["elements"] = 2
     data["flight"]["speed_points"] = 40
     model = dpflutter.Model.model_validate(data)
-    serial = flutter_clearance(model, 110.0)
-    local = flutter_clearance(model, 110.0, workers=2, store=tmp_path / "store.sqlite")
+    here = [model.flight.altitude]  # one altitude: a small matrix is enough here
+    serial = flutter_clearance(model, 110.0, altitudes=here)
+    local = flutter_clearance(model, 110.0, altitudes=here, workers=2, store=tmp_path / "store.sqlite")
     assert local.computed == len({json.dumps(c.changes, sort_keys=True) for c in local.cases})
     assert [r["critical_speed"] for r in local.records] == [r["critical_speed"] for r in serial.records]
     assert [v.passed for v in local.verdicts] == [v.passed for v in serial.verdicts]

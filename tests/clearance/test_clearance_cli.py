@@ -82,7 +82,7 @@ def test_every_case_is_reproduced_from_its_changes(example_run, tmp_path):
 
 def test_resume_from_the_store_and_true_airspeed(example_run):
     # the same matrix again from the store: nothing is computed, and in TAS the same critical speeds clear
-    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--speed-measure", "tas", "--json",
+    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--altitudes", "2440", "--speed-measure", "tas", "--json",
                      "--store", example_run.store, "--no-progress")
     data = json.loads(result.stdout)
     unique = {json.dumps(c["changes"], sort_keys=True) for c in data["cases"]}  # failed elements = 50 % cases here
@@ -123,7 +123,7 @@ def test_bad_input_is_one_line_exit_2(tmp_path):
 def test_damping_margin_reads_the_flutter_curves(example_run):
     # from the store: the damping rule needs no new analysis; its highest g is that of the
     # tracked modes of `dpflutter flutter` over the sweep up to V_D (TAS), V_D interpolated
-    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--damping-margin", "0.001", "--json",
+    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--altitudes", "2440", "--damping-margin", "0.001", "--json",
                      "--store", example_run.store, "--no-progress")
     data = json.loads(result.stdout)
     assert data["computed"] == 0 and data["damping_margin"] == 0.001

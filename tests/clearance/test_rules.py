@@ -113,6 +113,7 @@ def test_divergence_in_eas_does_not_depend_on_altitude():
     data = dpflutter.load_model("examples/p2006t.yaml").model_dump(mode="json")
     data["propellers"] = []
     data["wing"]["elements"] = 2
+    data["clearance"] = {"tolerances": {}}  # the nominal case only, at each altitude
     result = flutter_clearance(dpflutter.Model.model_validate(data), 110.0, altitudes=[0.0, 3000.0])
     eas = [r["divergence_speed"] * math.sqrt(r["density"] / RHO0) for r in result.records]
     assert [c.altitude for c in result.cases] == [None, 0.0, 3000.0]

@@ -147,6 +147,23 @@ def tolerance_cases(data: dict, tolerances: dict[str, float]) -> list[Case]:
     return cases
 
 
+#: Tolerances applied when the clearance section gives none (23.629(a)(1): "tolerances on
+#: quantities which affect flutter"): +-10 % on the wing's flapwise and torsional stiffness, the
+#: quantities flutter and divergence depend on most, and a usual band between a beam model's
+#: stiffness and a ground vibration test's (+-10 % in stiffness is +-5 % in frequency).
+DEFAULT_TOLERANCES = {"wing.bending_stiffness": 0.1, "wing.torsional_stiffness": 0.1}
+#: Altitude added when the clearance section and the command give none: ISA sea level, the bottom
+#: of every flight envelope, besides the model's own flight condition (the envelope's ceiling is
+#: the aircraft's: give it with clearance.altitudes or --altitudes).
+DEFAULT_ALTITUDES = (0.0,)
+
+
+def default_tolerances(model: Model) -> dict[str, float]:
+    """:data:`DEFAULT_TOLERANCES` of the fields the model gives (none with a 6x6 stiffness_matrix)."""
+    wing = model.wing
+    return {path: t for path, t in DEFAULT_TOLERANCES.items() if getattr(wing, path.split(".")[1]) is not None}
+
+
 def altitude_changes(model: Model, altitude: float) -> dict[str, Any]:
     """Changes that put the model at an ISA altitude (m); a model given by density loses it."""
     return {"flight.altitude": altitude} | ({"flight.density": None} if model.flight.density is not None else {})
@@ -155,9 +172,10 @@ def altitude_changes(model: Model, altitude: float) -> dict[str, Any]:
 def case_matrix(model: Model, altitudes: Sequence[float] | None = None) -> list[Case]:
     """Every case, in order: nominal, each propeller's mount and rotor cases, tolerances; then the same at each altitude.
 
-    altitudes: m, ISA altitudes of the envelope (default: the clearance section's). The model's
-    own flight condition comes first and is not repeated. A case that changes nothing (a
-    damping already at its minimum) is left out.
+    altitudes: m, ISA altitudes of the envelope (default: the clearance section's, else
+    :data:`DEFAULT_ALTITUDES`). The model's own flight condition comes first and is not repeated.
+    Tolerances: the clearance section's (``{}``: none), else :func:`default_tolerances`. A case that changes
+    nothing (a damping already at its minimum) is left out.
     """
     settings = model.clearance or Clearance()
     data = model.model_dump(mode="json")
@@ -165,9 +183,10 @@ def case_matrix(model: Model, altitudes: Sequence[float] | None = None) -> list[
     for i, p in enumerate(model.propellers):
         base += mount_cases(i, (p.pitch_frequency, p.yaw_frequency), settings)
         base += rotor_cases(i, settings)
-    base += tolerance_cases(data, dict(settings.tolerances))
+    given = "tolerances" in settings.model_fields_set  # tolerances: {} in the file means none
+    base += tolerance_cases(data, dict(settings.tolerances) if given else default_tolerances(model))
     base = [c for c in base if c.kind == "nominal" or apply_changes(data, c.changes) != data]
-    heights = settings.altitudes if altitudes is None else tuple(altitudes)
+    heights = (settings.altitudes or DEFAULT_ALTITUDES) if altitudes is None else tuple(altitudes)
     cases = list(base)
     for h in dict.fromkeys(float(h) for h in heights):
         if model.flight.altitude is not None and h == model.flight.altitude:

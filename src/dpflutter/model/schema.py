@@ -585,7 +585,7 @@ class Clearance(Strict):
         None, gt=0.0, lt=1.0, description="-; optional g margin: every tracked mode's g must stay at or below -damping_margin up to V_D."
     )
     altitudes: Annotated[tuple[Real, ...], BeforeValidator(_no_empty_list)] = Field(
-        (), description="m; ISA altitudes of the envelope, each a set of cases (default: the model's flight condition only)."
+        (), description="m; ISA altitudes of the envelope, each a set of cases besides the model's flight condition (default: sea level, 0 m)."
     )
     mount_stiffness_factor: Real = Field(
         0.5, gt=0.0, lt=1.0, description="-; share of the mount stiffness kept in the degraded-mount cases (frequency x sqrt of it)."
@@ -602,7 +602,8 @@ class Clearance(Strict):
     )
     tolerances: Annotated[tuple[tuple[Text, Real], ...], BeforeValidator(_pairs)] = Field(
         (),
-        description="-; field path -> relative tolerance (0.1: cases at -10 % and +10 %); a path may name a number or a [root, tip] list.",
+        description="-; field path -> relative tolerance (0.1: cases at -10 % and +10 %); a path may name a number or a [root, tip] list "
+        "(default: 0.1 on wing.bending_stiffness and wing.torsional_stiffness, where given; {}: none).",
     )
 
     @field_serializer("tolerances")
