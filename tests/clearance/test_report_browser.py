@@ -8,14 +8,17 @@ in CI (``CI`` set), where ``.ci/run`` installs one.
 
 from __future__ import annotations
 
+import hashlib
 import io
 import os
 import re
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from example_case import EXAMPLE
 from headless_browser import Browser, find_chromium
 
 
@@ -50,7 +53,20 @@ def test_report_renders_in_a_browser(example_run, browser):
         assert case["name"] in text
     verdict = "CLEARED: free of flutter" if example_run.data["passed"] else "NOT CLEARED"
     assert verdict in text
-    assert browser.evaluate("document.querySelectorAll('figure svg').length") == 2  # nominal and governing
+    assert browser.evaluate("document.querySelectorAll('figure[data-plot] svg').length") == 2  # nominal and governing
+    assert browser.evaluate("document.querySelectorAll('#envelope svg').length") == 1  # every case's g
+    assert browser.evaluate("document.querySelectorAll('#vacuum svg').length") == 6  # the first in-vacuo modes
+    # for an authority: the input file's SHA-256, the program, a document number and a sign-off block
+    digest = hashlib.sha256(Path(EXAMPLE).read_bytes()).hexdigest()
+    assert digest in text and f"DPF-{digest[:8].upper()}, revision A" in text and "dpflutter " in text
+    assert all(role in text for role in ("prepared", "checked", "approved"))
+    assert "7.0e5 N m^2" in text and "700000" not in text  # EI as engineers write it
+    # the speed labels sit wholly inside their figure (not clipped)
+    inside = browser.evaluate("""Array.from(document.querySelectorAll('figure svg text')).filter(
+        t => t.textContent === 'V_D' || t.textContent === 'required').map(t => {
+          const r = t.getBoundingClientRect(), s = t.ownerSVGElement.getBoundingClientRect();
+          return r.width > 0 && r.left >= s.left && r.right <= s.right && r.top >= s.top && r.bottom <= s.bottom; })""")
+    assert len(inside) >= 6 and all(inside), inside
     shot = np.asarray(Image.open(io.BytesIO(browser.screenshot())).convert("RGB"), dtype=float)
     # not blank: a blank page is one colour; this one has text, a table and plots on white
     background = shot[5, 5]

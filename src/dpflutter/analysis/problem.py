@@ -148,6 +148,13 @@ class Problem:
         return natural_modes(system.matrix("stiffness", 0.0), mass)
 
     @cached_property
+    def named_vacuum_modes(self) -> Modes:
+        """:attr:`vacuum_modes` on the physical DOFs (``system.physical_labels``), each named from its shape."""
+        modes = self.vacuum_modes
+        names = [p.name for p in self.mode_participation(modes)]
+        return Modes(modes.frequencies_hz, self.system.to_physical(modes.shapes), names)
+
+    @cached_property
     def basis(self) -> ParticipationBasis:
         """The named basis that modes are described in (wing in-vacuo modes, propeller angles)."""
         return participation_basis(self.model, self.case)

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 from dpflutter.errors import ClearanceError, StudyError
+from dpflutter.io.tables import engineering
 from dpflutter.model.schema import Clearance, Model
 from dpflutter.studies.paths import apply_changes, validated, value_at
 
@@ -143,7 +144,7 @@ def tolerance_cases(data: dict, tolerances: dict[str, float]) -> list[Case]:
             scaled = [v * (1.0 + sign * t) for v in numbers]
             new = scaled if isinstance(value, list) else scaled[0]
             cases.append(Case(f"{path} {'-' if sign < 0 else '+'}{percent(t)}", "tolerance",
-                              f"{path} {value!r} -> {new!r}", {path: new}))
+                              f"{path} {engineering(value)} -> {engineering(new)}", {path: new}))
     return cases
 
 

@@ -33,11 +33,14 @@ NOT_CLEARED = 1
               help="ISA altitudes (m) of the envelope, e.g. 0:3000:4; each is a set of cases besides the model's own.")
 @click.option("--report", "report_file", type=click.Path(dir_okay=False, path_type=str), default=None,
               help="Write the self-contained HTML report to FILE.")
+@click.option("--document", default=None, metavar="NUMBER",
+              help="Document number of the report (default: DPF- and the first 8 hex digits of the model file's SHA-256).")
+@click.option("--revision", default="A", show_default=True, help="Revision of the report.")
 @netcdf_option
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
 @execution_options
 def command(model_file, dive_speed, speed_measure, factor, failure_factor, damping_margin, altitudes_text, report_file,
-            netcdf_file, as_json, workers, scheduler, store, quiet) -> None:
+            document, revision, netcdf_file, as_json, workers, scheduler, store, quiet) -> None:
     """Clear the model for flutter, whirl flutter and divergence up to FACTOR x V_D, case by case."""
     from dpflutter.clearance.run import flutter_clearance
 
@@ -52,7 +55,7 @@ def command(model_file, dive_speed, speed_measure, factor, failure_factor, dampi
     if report_file:
         from dpflutter.clearance.report import write_report
 
-        wrote(write_report(result, report_file))
+        wrote(write_report(result, report_file, model_file, document, revision))
     if as_json:
         echo_json(result.as_dict())
     else:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option, last_column
-from dpflutter.structure.modes import Modes
 
 
 @click.command("modes")
@@ -20,9 +19,7 @@ def command(model_file: str, case: str, count: int, as_json: bool, plot_dir: str
 
     model = load(model_file)
     problem = Problem(model, case, None)
-    system, modes = problem.system, problem.vacuum_modes
-    names = [p.name for p in problem.mode_participation(modes)]
-    modes = Modes(modes.frequencies_hz, system.to_physical(modes.shapes), names)
+    system, modes = problem.system, problem.named_vacuum_modes
     if plot_dir:
         from dpflutter.plot.modes import write_mode_shapes
         from dpflutter.structure.assembly import WingStructure

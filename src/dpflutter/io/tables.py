@@ -32,6 +32,20 @@ def flutter_csv(result, path: str | Path) -> Path:
     return write_text(path, buffer.getvalue())
 
 
+def engineering(value) -> str:
+    """A number as engineers write it, to 4 significant digits: 7.0e5 rather than 700000.0, 1.234e5,
+    0.25, 1.524; lists as [a, b]."""
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(engineering(v) for v in value) + "]"
+    if value is None:
+        return "-"
+    if value == 0 or 1e-3 <= abs(value) < 1e4:
+        return f"{value:.4g}"
+    mantissa, exponent = f"{value:.3e}".split("e")  # 4 significant digits, trailing zeros dropped: 7.0e5, 1.234e5
+    mantissa = mantissa.rstrip("0")
+    return f"{mantissa}{'0' if mantissa.endswith('.') else ''}e{int(exponent)}"
+
+
 def decimals(tolerance: float) -> int:
     """Decimals that show a value known to ``tolerance`` (0.01 m/s: 2), no more."""
     return max(0, math.ceil(-math.log10(tolerance) - 1e-9))

@@ -81,7 +81,7 @@ def vg_figure(result):
         if flutter:
             text += f"\n    {crossing.frequency_hz:.2f} Hz, mode {crossing.mode + 1}"
         else:
-            text += "\n    a real root crosses 0 (root locus plot)"
+            text += "\n    a real root crosses 0"
         name = result.crossing_name(crossing)
         if name:
             text += "\n    shape at onset: " + "\n        ".join(wrap_terms("", name, 46).split("\n"))
