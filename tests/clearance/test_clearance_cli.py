@@ -140,15 +140,18 @@ def test_damping_margin_reads_the_flutter_curves(example_run):
 
 
 def test_an_instability_below_the_sweep_is_not_cleared(tmp_path):
-    # the speed range says where to tabulate, not where an instability may be (issue 10): the
+    # the speed range says where to tabulate, not where an instability may be: the
     # example diverges at 147.6 m/s TAS whatever range it is swept over
     path = tmp_path / "high.yaml"
-    path.write_text(EXAMPLE.read_text().replace("speed_range: [10, 300]", "speed_range: [160, 300]"))
-    result = run_cli("clearance", path, "--dive-speed", DIVE_SPEED, "--speed-measure", "TAS", "--json", "--no-progress")
+    path.write_text(EXAMPLE.read_text().replace("speed_range: [10, 300]", "speed_range: [160, 300]")
+                    + "clearance:\n  tolerances: {}\n")  # the nominal and mount cases are enough here
+    result = run_cli("clearance", path, "--dive-speed", DIVE_SPEED, "--speed-measure", "TAS", "--altitudes", "2440", "--json",
+                     "--no-progress")
     nominal = json.loads(result.stdout)["cases"][0]
     # another grid brackets the crossing differently: the same speed within the refinement tolerance
     tolerance = dpflutter.load_model(EXAMPLE).analysis.speed_tolerance
     assert nominal["critical_speed_tas"] == pytest.approx(flutter_json(EXAMPLE)["critical_speed"], abs=tolerance)
     assert nominal["critical_type"] == "divergence" and nominal["passed"]  # 147.6 > 132 m/s TAS: above, yet found
-    result = run_cli("clearance", path, "--dive-speed", 125.0, "--speed-measure", "TAS", "--json", "--no-progress")
+    result = run_cli("clearance", path, "--dive-speed", 125.0, "--speed-measure", "TAS", "--altitudes", "2440", "--json",
+                     "--no-progress")
     assert not json.loads(result.stdout)["cases"][0]["passed"] and result.exit_code == 1  # 1.2 x 125 = 150 > 147.6
