@@ -65,3 +65,18 @@ def test_study_tables_print_speeds_to_the_models_precision_and_say_where_engines
     assert [r[0] for r in rows] == ["1", "3"]
     assert all(re.fullmatch(r"\d+\.\d\d", r[3]) and re.fullmatch(r"\d\.\d{3}", r[1]) for r in rows)
     assert re.search(r"engines at 0\.95, 2\.85, 4\.75 m from the root", out)  # the example's semi-span 5.7 m in thirds
+
+
+def test_clearance_table_fits_80_columns(capsys):
+    # long case names stand on a line of their own above their numbers
+    import dpflutter
+    from dpflutter.cli.clearance import print_table
+
+    data = dpflutter.load_model(EXAMPLE).model_dump(mode="json")
+    data["wing"]["elements"], data["flight"]["speed_points"] = 2, 40  # a small, fast model: the layout is the point
+    data["clearance"] = {"tolerances": {}}
+    model = dpflutter.Model.model_validate(data)
+    print_table(dpflutter.flutter_clearance(model, 110.0, altitudes=[model.flight.altitude]))
+    out = capsys.readouterr().out
+    assert max(map(len, out.splitlines())) <= 80, out
+    assert "\npropellers[0]: pitch and yaw mount stiffness 50 %\n" in out

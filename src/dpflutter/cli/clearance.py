@@ -9,7 +9,7 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
-    echo_json, echo_study_footer, execution_options, load, model_argument, netcdf_option, write_netcdf, wrote,
+    echo_json, echo_study_footer, execution_options, load, model_argument, netcdf_option, width, write_netcdf, wrote,
 )
 from dpflutter.studies.sweep import parse_values
 
@@ -65,18 +65,28 @@ def command(model_file, dive_speed, speed_measure, factor, failure_factor, dampi
 
 
 def print_table(result) -> None:
+    """The cases, one row each; a case name too long for the terminal stands on its own line above its row."""
     rules = result.requirement
     unit = f"m/s {rules.measure}"
-    click.echo(f"{result.name}: flutter clearance, required speed {rules.required_speed:.2f} {unit} "
-               f"= {rules.factor:g} x V_D ({rules.dive_speed:g} {unit})")
+    click.echo(result.name)
+    click.echo(f"flutter clearance, required speed {rules.required_speed:.2f} {unit} = {rules.factor:g} x V_D "
+               f"({rules.dive_speed:g} {unit})")
     click.echo("")
-    width = max(len(c.name) for c in result.cases)
-    click.echo(f"{'case':<{width}}  {'required':>9}  {'critical':>9}  {'type':<10}  {'margin':>8}  verdict")
+    numbers = f"  {'required':>9}  {'critical':>9}  {'type':<10}  {'margin':>8}  verdict"
+    size = max(len(c.name) for c in result.cases)
+    alone = size + len(numbers) > width()
+    size = 4 if alone else size
+    click.echo(f"{'case':<{size}}{numbers}")
     for case, record, verdict in zip(result.cases, result.records, result.verdicts):
         critical = "-" if verdict.critical_speed is None else f"{verdict.critical_speed:.2f}"
         margin = "stable" if verdict.margin is None else f"{100 * verdict.margin:+.2f} %"
-        click.echo(f"{case.name:<{width}}  {verdict.required_speed:>9.2f}  {critical:>9}  "
-                   f"{record.get('critical_type') or 'none':<10}  {margin:>8}  {'pass' if verdict.passed else 'FAIL'}")
+        row = (f"  {verdict.required_speed:>9.2f}  {critical:>9}  {record.get('critical_type') or 'none':<10}  {margin:>8}  "
+               f"{'pass' if verdict.passed else 'FAIL'}")
+        if alone:
+            click.echo(case.name)
+            click.echo(f"{'':<{size}}{row}")
+        else:
+            click.echo(f"{case.name:<{size}}{row}")
     click.echo("")
     click.echo(f"governing case: {result.governing.name}")
     click.echo(f"verdict: {'CLEARED' if result.passed else 'NOT CLEARED'} ({sum(v.passed for v in result.verdicts)} of "
