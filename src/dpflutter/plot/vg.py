@@ -94,7 +94,7 @@ def vg_figure(result):
     ax_g.set_ylabel("damping g = 2 Re(s)/|s|  (> 0 unstable)")
     ax_f.set_ylabel("frequency (Hz)")
     ax_f.set_xlabel("true airspeed (m/s)")
-    ax_g.set_title(f"{textwrap.shorten(result.name, 70)}\n{CASE_TITLES.get(result.case, result.case)}, "
+    ax_g.set_title(f"{textwrap.fill(result.name, 70)}\n{CASE_TITLES.get(result.case, result.case)}, "
                    f"rho = {result.density:.4f} kg/m$^3$", fontsize=11)
     legend = ax_g.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="tracked modes (shape at 0 m/s)")
     for m, (text, handle) in enumerate(zip(legend.get_texts(), legend.legend_handles)):  # ids for SVG (the HTML report)
