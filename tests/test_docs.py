@@ -31,7 +31,8 @@ def test_public_api_names_are_the_functions_not_modules():
 
 def test_readme_python_snippet_runs_as_a_script(tmp_path):
     """Saved as a file and run with ``python`` from the repository root, as a user would: the
-    sweep starts a local Dask cluster, whose workers import the script again (spawn)."""
+    sweep starts a local Dask cluster, whose workers import the script again (spawn). A first
+    script runs clean: nothing at all on stderr (no warning, no note on how the job ran)."""
     import os
     import subprocess
     import sys
@@ -45,4 +46,14 @@ def test_readme_python_snippet_runs_as_a_script(tmp_path):
     first = run.stdout.splitlines()[0].split()
     assert float(first[0]) > 0 and first[1] in ("flutter", "divergence")
     assert "span_position" in run.stdout and "critical_speed" in run.stdout
-    assert "Traceback" not in run.stderr
+    assert run.stderr == ""
+
+
+def test_docs_describe_the_software_not_its_history():
+    # The docs are for users: no references to the project's issues or work sessions.
+    import re
+
+    for path in [Path("README.md"), *sorted(Path("docs").glob("*.md"))]:
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            assert not re.search(r"\bissues? #?\d+|\bthis session\b|\bthe issue's\b", line, re.I), f"{path}:{number}: {line}"
+

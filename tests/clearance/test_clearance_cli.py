@@ -82,7 +82,7 @@ def test_every_case_is_reproduced_from_its_changes(example_run, tmp_path):
 
 def test_resume_from_the_store_and_true_airspeed(example_run):
     # the same matrix again from the store: nothing is computed, and in TAS the same critical speeds clear
-    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--speed-measure", "tas", "--json",
+    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--altitudes", "2440", "--speed-measure", "tas", "--json",
                      "--store", example_run.store, "--no-progress")
     data = json.loads(result.stdout)
     unique = {json.dumps(c["changes"], sort_keys=True) for c in data["cases"]}  # failed elements = 50 % cases here
@@ -123,7 +123,7 @@ def test_bad_input_is_one_line_exit_2(tmp_path):
 def test_damping_margin_reads_the_flutter_curves(example_run):
     # from the store: the damping rule needs no new analysis; its highest g is that of the
     # tracked modes of `dpflutter flutter` over the sweep up to V_D (TAS), V_D interpolated
-    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--damping-margin", "0.001", "--json",
+    result = run_cli("clearance", EXAMPLE, "--dive-speed", DIVE_SPEED, "--altitudes", "2440", "--damping-margin", "0.001", "--json",
                      "--store", example_run.store, "--no-progress")
     data = json.loads(result.stdout)
     assert data["computed"] == 0 and data["damping_margin"] == 0.001
@@ -140,15 +140,18 @@ def test_damping_margin_reads_the_flutter_curves(example_run):
 
 
 def test_an_instability_below_the_sweep_is_not_cleared(tmp_path):
-    # the speed range says where to tabulate, not where an instability may be (issue 10): the
+    # the speed range says where to tabulate, not where an instability may be: the
     # example diverges at 147.6 m/s TAS whatever range it is swept over
     path = tmp_path / "high.yaml"
-    path.write_text(EXAMPLE.read_text().replace("speed_range: [10, 300]", "speed_range: [160, 300]"))
-    result = run_cli("clearance", path, "--dive-speed", DIVE_SPEED, "--speed-measure", "TAS", "--json", "--no-progress")
+    path.write_text(EXAMPLE.read_text().replace("speed_range: [10, 300]", "speed_range: [160, 300]")
+                    + "clearance:\n  tolerances: {}\n")  # the nominal and mount cases are enough here
+    result = run_cli("clearance", path, "--dive-speed", DIVE_SPEED, "--speed-measure", "TAS", "--altitudes", "2440", "--json",
+                     "--no-progress")
     nominal = json.loads(result.stdout)["cases"][0]
     # another grid brackets the crossing differently: the same speed within the refinement tolerance
     tolerance = dpflutter.load_model(EXAMPLE).analysis.speed_tolerance
     assert nominal["critical_speed_tas"] == pytest.approx(flutter_json(EXAMPLE)["critical_speed"], abs=tolerance)
     assert nominal["critical_type"] == "divergence" and nominal["passed"]  # 147.6 > 132 m/s TAS: above, yet found
-    result = run_cli("clearance", path, "--dive-speed", 125.0, "--speed-measure", "TAS", "--json", "--no-progress")
+    result = run_cli("clearance", path, "--dive-speed", 125.0, "--speed-measure", "TAS", "--altitudes", "2440", "--json",
+                     "--no-progress")
     assert not json.loads(result.stdout)["cases"][0]["passed"] and result.exit_code == 1  # 1.2 x 125 = 150 > 147.6

@@ -152,6 +152,13 @@ class Problem:
         return natural_modes(system.matrix("stiffness", 0.0), mass)
 
     @cached_property
+    def named_vacuum_modes(self) -> Modes:
+        """:attr:`vacuum_modes` on the physical DOFs (``system.physical_labels``), each named from its shape."""
+        modes = self.vacuum_modes
+        names = [p.name for p in self.mode_participation(modes)]
+        return Modes(modes.frequencies_hz, self.system.to_physical(modes.shapes), names)
+
+    @cached_property
     def frequency_limit(self) -> float:
         """The aerodynamic model's range of validity, rad/s: ``analysis.frequency_limit``, or by default
         LIMIT_FACTOR times the in-vacuo frequency of the (tracked_modes + 2 x propellers)-th mode

@@ -2,18 +2,20 @@
 
 User errors (bad model file, bad option value) print one line per problem on stderr and exit
 with code 2, without a traceback; ``--debug`` shows the traceback. Model warnings
-(:class:`~dpflutter.errors.ModelWarning`) print as ``warning: ...`` lines on stderr.
+(:class:`~dpflutter.errors.ModelWarning`) print as ``warning: ...`` lines on stderr, notes on how a job
+runs (the ``dpflutter`` logger, silent in scripts) as ``note: ...`` lines.
 """
 
 from __future__ import annotations
 
+import logging
 import sys
 import warnings
 from importlib import import_module
 
 import click
 
-from dpflutter.errors import DpflutterError, ModelWarning
+from dpflutter.errors import DpflutterError, ModelWarning, log
 
 #: Command modules; each defines ``command`` (a click command).
 COMMANDS = ("modes", "convergence", "flutter", "sweep", "layouts", "clearance", "sensitivities")
@@ -34,7 +36,24 @@ class Group(click.Group):
             return None
         return import_module(f"dpflutter.cli.{name}").command
 
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        """``--debug`` may stand anywhere on the line (``dpflutter flutter m.yaml --debug``)."""
+        end = args.index("--") if "--" in args else len(args)  # after '--' everything is an argument
+        if "--debug" in args[:end]:
+            args = ["--debug"] + [a for a in args[:end] if a != "--debug"] + args[end:]
+        return super().parse_args(ctx, args)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        """Each command with its whole first sentence, wrapped, never cut with '...'."""
+        rows = []
+        for name in self.list_commands(ctx):
+            command = self.get_command(ctx, name)
+            rows.append((name, " ".join((command.help or "").split("\n\n")[0].split())))
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
     def invoke(self, ctx: click.Context):
+        _print_notes()
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("always", ModelWarning)
@@ -58,6 +77,18 @@ class Group(click.Group):
 INTERRUPTED = 130
 
 
+def _print_notes() -> None:
+    """How a job runs (the ``dpflutter`` logger's info lines) prints as ``note: ...`` lines on stderr."""
+    if not any(isinstance(h, _NoteHandler) for h in log.handlers):
+        log.addHandler(_NoteHandler())
+        log.setLevel(logging.INFO)
+
+
+class _NoteHandler(logging.Handler):
+    def emit(self, record: logging.LogRecord) -> None:
+        click.echo(f"note: {record.getMessage()}", err=True)
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
     """Model warnings print as one ``warning: ...`` line; others as Python prints them."""
     if issubclass(category, ModelWarning):
@@ -67,10 +98,10 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("--debug", is_flag=True, help="Show tracebacks for errors.")
+@click.option("--debug", is_flag=True, help="Show tracebacks for errors (anywhere on the command line).")
 @click.version_option(package_name="dpflutter")
 def cli(debug: bool) -> None:
-    """dpflutter: aeroelastic stability of distributed-propulsion wings (SI units throughout)."""
+    """dpflutter: aeroelastic stability of distributed-propulsion wings (SI units; frequencies in Hz, rotor speeds in rev/min)."""
 
 
 def main() -> None:

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import click
 
-from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option
-from dpflutter.structure.modes import Modes
+from dpflutter.cli.options import wrote, echo_json, case_option, json_option, load, model_argument, plot_option, last_column
 
 
 @click.command("modes")
@@ -20,9 +19,7 @@ def command(model_file: str, case: str, count: int, as_json: bool, plot_dir: str
 
     model = load(model_file)
     problem = Problem(model, case, None)
-    system, modes = problem.system, problem.vacuum_modes
-    names = [p.name for p in problem.mode_participation(modes)]
-    modes = Modes(modes.frequencies_hz, system.to_physical(modes.shapes), names)
+    system, modes = problem.system, problem.named_vacuum_modes
     if plot_dir:
         from dpflutter.plot.modes import write_mode_shapes
         from dpflutter.structure.assembly import WingStructure
@@ -41,7 +38,8 @@ def command(model_file: str, case: str, count: int, as_json: bool, plot_dir: str
             }
         )
         return
-    click.echo(f"{model.name}  ({case}, in vacuo, {model.wing.elements} elements, {system.n} DOFs)")
-    click.echo(f"{'mode':>4}  {'frequency (Hz)':>14}  description")
+    click.echo(model.name)
+    click.echo(f"{case}, in vacuo, {model.wing.elements} elements, {system.n} DOFs")
+    click.echo(f"{'mode':>4}  {'frequency (Hz)':>14}  shape")
     for i in range(min(count, modes.frequencies_hz.size)):
-        click.echo(f"{i + 1:>4}  {modes.frequencies_hz[i]:>14.3f}  {modes.descriptions[i]}")
+        click.echo(last_column(f"{i + 1:>4}  {modes.frequencies_hz[i]:>14.3f}  ", modes.descriptions[i]))

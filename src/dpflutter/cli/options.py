@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
+import textwrap
 
 import click
 
+from dpflutter.io.tables import wrap_terms
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES
 
@@ -82,3 +85,18 @@ def echo_study_footer(outcome, store: str | None) -> None:
 def wrote(path) -> None:
     """Tell the user (on stderr, so stdout stays clean for --json) that a file was written."""
     click.echo(f"wrote {path}", err=True)
+
+
+def width() -> int:
+    """Columns of the terminal (80 when not a terminal, as for a pipe or a file)."""
+    return shutil.get_terminal_size((80, 24)).columns
+
+
+def last_column(prefix: str, text: str) -> str:
+    """``prefix`` + ``text``, the text wrapped under itself to fit :func:`width` (:func:`wrap_terms`)."""
+    return wrap_terms(prefix, text, width())
+
+
+def paragraph(prefix: str, text: str) -> str:
+    """Prose after ``prefix``, wrapped under itself to fit :func:`width`."""
+    return textwrap.fill(text, width(), initial_indent=prefix, subsequent_indent=" " * len(prefix))

@@ -32,10 +32,10 @@ STUDY_FIELDS = {
     "critical_speed": ("m/s", "lowest critical speed (true airspeed)"),
     "critical_type": ("", "type of the critical instability: flutter or divergence"),
     "critical_frequency_hz": ("Hz", "frequency at the critical speed (0 for divergence)"),
-    "critical_mode": ("", "name of the critical mode"),
+    "critical_mode": ("", "name of the critical mode: its shape at the onset"),
     "flutter_speed": ("m/s", "lowest flutter speed (true airspeed)"),
     "flutter_frequency_hz": ("Hz", "flutter frequency"),
-    "flutter_mode": ("", "name of the flutter mode"),
+    "flutter_mode": ("", "name of the flutter mode: its shape at the onset"),
     "divergence_speed": ("m/s", "lowest divergence speed (true airspeed)"),
     "error": ("", "why the analysis of the point failed (empty: it did not)"),
 }
@@ -73,8 +73,11 @@ def flutter_dataset(result: "FlutterResult") -> "xr.Dataset":
     modes = np.arange(1, len(result.mode_names) + 1)  # numbered from 1, as every mode number a user sees
     data = {
         "frequency": _variable(("speed", "mode"), result.frequency_hz, "Hz", "frequency |Im s| / (2 pi) of the tracked root"),
-        "g": _variable(("speed", "mode"), result.g, "1", "damping g = 2 Re(s) / |s| (positive: unstable)"),
-        "damping_ratio": _variable(("speed", "mode"), result.damping_ratio, "1", "damping ratio -Re(s) / |s| (positive: stable)"),
+        # the two damping measures have opposite signs: their names say which sign is unstable
+        "g_positive_unstable": _variable(("speed", "mode"), result.g, "1",
+                                         "V-g damping g = 2 Re(s) / |s| = -2 damping ratio (positive: unstable)"),
+        "damping_ratio_positive_stable": _variable(("speed", "mode"), result.damping_ratio, "1",
+                                                   "damping ratio -Re(s) / |s| = -g / 2 (positive: stable)"),
         "root": _variable(("speed", "mode"), result.roots, "1/s", "eigenvalue s of the tracked mode"),
         "natural_frequency": _variable(("vacuum_mode",), np.asarray(result.natural_frequencies_hz), "Hz",
                                        "in-vacuo natural frequency"),
@@ -82,7 +85,7 @@ def flutter_dataset(result: "FlutterResult") -> "xr.Dataset":
     coords = {
         "speed": ("speed", result.speeds, {"units": "m/s", "long_name": "true airspeed"}),
         "mode": ("mode", modes, {"long_name": "tracked mode number (from 1)"}),
-        "mode_name": ("mode", _text(result.mode_names), {"long_name": "tracked mode"}),
+        "mode_name": ("mode", _text(result.mode_names), {"long_name": "tracked mode: its shape at 0 m/s"}),
     }
     crossings = result.crossings
     if crossings:
@@ -111,7 +114,7 @@ def flutter_dataset(result: "FlutterResult") -> "xr.Dataset":
         "title": f"dpflutter flutter analysis: {result.name}",
         "model_name": result.name, "case": result.case, "density": result.density, "density_units": "kg/m^3",
         "critical_speed": critical.speed if critical else np.nan, "critical_type": critical.kind if critical else "",
-        "source": f"dpflutter {_version()}", "conventions": "g = 2 Re(s)/|s|, docs/theory.md",
+        "source": f"dpflutter {_version()}", "conventions": "g_positive_unstable = 2 Re(s)/|s| = -2 damping_ratio_positive_stable, docs/theory.md sec. 1",
     }
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
@@ -172,7 +175,7 @@ def clearance_dataset(result: "ClearanceResult") -> "xr.Dataset":
         "margin": _variable(("case",), _numbers(column("margin")), "1", "critical / required - 1 (NaN: stable over the sweep)"),
         "passed": _variable(("case",), np.array(column("passed"), dtype=bool), "", "the case meets the requirement"),
         "critical_type": _variable(("case",), _text(column("critical_type")), "", "flutter or divergence"),
-        "critical_mode": _variable(("case",), _text(column("critical_mode")), "", "critical mode"),
+        "critical_mode": _variable(("case",), _text(column("critical_mode")), "", "critical mode: its shape at the onset"),
         "kind": _variable(("case",), _text(column("kind")), "", "kind of case"),
         "failure": _variable(("case",), np.array(column("failure"), dtype=bool), "", "a failure condition"),
         "altitude": _variable(("case",), _numbers(column("altitude")), "m", "ISA altitude set by the case (NaN: the model's)"),
@@ -186,7 +189,7 @@ def clearance_dataset(result: "ClearanceResult") -> "xr.Dataset":
     speeds = [r.get("speeds") for r in result.records if r.get("speeds")]
     if speeds and all(s == speeds[0] for s in speeds) and len(speeds) == len(rows):
         g = np.array([_numbers(r["g_max"]) for r in result.records])
-        data["g_max"] = _variable(("case", "speed"), g, "1", "highest g of the tracked modes")
+        data["g_max"] = _variable(("case", "speed"), g, "1", "highest V-g damping g = 2 Re(s)/|s| of the tracked modes (positive: unstable)")
         coords["speed"] = ("speed", np.asarray(speeds[0]), {"units": "m/s", "long_name": "true airspeed"})
     rules = result.requirement.as_dict()
     attrs = {"title": f"dpflutter clearance: {result.name}", "model_name": result.name,

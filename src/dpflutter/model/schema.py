@@ -316,17 +316,29 @@ class PointMass(Strict):
 class MaterialFrame(Strict):
     """Orientation and offset of the material frame in which the 6x6 law is given (paper Eqs. 7-11)."""
 
-    rotation: Annotated[tuple[float, float, float], BeforeValidator(_vector(3, "[rx, ry, rz]"))] = Field(
+    rotation_rad: Annotated[tuple[float, float, float], BeforeValidator(_vector(3, "[rx, ry, rz]"))] = Field(
         (0.0, 0.0, 0.0),
-        description="deg; rotation vector (axis times angle) of the material frame relative to the section frame.",
+        description="rad; rotation vector (axis times angle) of the material frame relative to the section frame, "
+        "angle at most 2 pi.",
     )
     offset_aft: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; material-frame origin aft of the elastic axis.")
     offset_up: Real = Field(0.0, ge=-MAX_PART, le=MAX_PART, description="m; material-frame origin above the elastic axis.")
 
+    @model_validator(mode="before")
+    @classmethod
+    def _degrees(cls, data: Any) -> Any:
+        """The key ``rotation`` (degrees) became ``rotation_rad``: refuse it with the conversion, never reread it."""
+        if isinstance(data, dict) and "rotation" in data:
+            raise problems_error([(("rotation",), data["rotation"],
+                                   "replaced by rotation_rad, in radians like every angle of the model file: "
+                                   "multiply the degrees by pi/180 (90 deg = 1.5708 rad)")])
+        return data
+
     @model_validator(mode="after")
     def _check(self) -> "MaterialFrame":
-        if math.hypot(*self.rotation) > 360.0:
-            raise problems_error([(("rotation",), list(self.rotation), "the rotation angle (length of the vector) must be <= 360 deg")])
+        if math.hypot(*self.rotation_rad) > 2 * math.pi:
+            raise problems_error([(("rotation_rad",), list(self.rotation_rad),
+                                   "the rotation angle (length of the vector) must be <= 2 pi = 6.2832 rad")])
         return self
 
 
@@ -579,7 +591,7 @@ class Clearance(Strict):
         None, gt=0.0, lt=1.0, description="-; optional g margin: every tracked mode's g must stay at or below -damping_margin up to V_D."
     )
     altitudes: Annotated[tuple[Real, ...], BeforeValidator(_no_empty_list)] = Field(
-        (), description="m; ISA altitudes of the envelope, each a set of cases (default: the model's flight condition only)."
+        (), description="m; ISA altitudes of the envelope, each a set of cases besides the model's flight condition (default: sea level, 0 m)."
     )
     mount_stiffness_factor: Real = Field(
         0.5, gt=0.0, lt=1.0, description="-; share of the mount stiffness kept in the degraded-mount cases (frequency x sqrt of it)."
@@ -596,7 +608,8 @@ class Clearance(Strict):
     )
     tolerances: Annotated[tuple[tuple[Text, Real], ...], BeforeValidator(_pairs)] = Field(
         (),
-        description="-; field path -> relative tolerance (0.1: cases at -10 % and +10 %); a path may name a number or a [root, tip] list.",
+        description="-; field path -> relative tolerance (0.1: cases at -10 % and +10 %); a path may name a number or a [root, tip] list "
+        "(default: 0.1 on wing.bending_stiffness and wing.torsional_stiffness, where given; {}: none).",
     )
 
     @field_serializer("tolerances")
@@ -665,7 +678,7 @@ def structural_dofs(model: Model) -> int:
     return (12 - 2 * rigid) * wing.elements + 2 * len(model.propellers)
 
 
-#: Hubs closer than this (m) are one station: co-located propellers are allowed (issue 4).
+#: Hubs closer than this (m) are one station: co-located propellers are allowed (superposed rotors).
 COLOCATED = 1e-9
 
 
@@ -683,7 +696,7 @@ def overlapping_propellers(model: Model) -> dict[tuple[int, int], float]:
 
     Rule (docs/reliability.md): rotor planes closer than the larger blade chord and hubs closer
     than the sum of the radii, but not at the same point. Co-located propellers (hubs within
-    :data:`COLOCATED`) are allowed: issue 4 requires that propellers at one station work (the
+    :data:`COLOCATED`) are allowed: propellers at one station must work (the
     model superposes them); :func:`colocated_propellers` lists them for a warning.
     """
     out = {}
