@@ -37,7 +37,7 @@ sys.path.insert(0, str(ROOT / "tests" / "reliability"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from brute_force import lowest_onset  # noqa: E402
-from fast_vs_full import factor, variants  # noqa: E402
+from fast_vs_full import save, variants  # noqa: E402
 
 from dpflutter.analysis import Problem  # noqa: E402
 
@@ -109,9 +109,7 @@ def main() -> None:
             row["below"] += 1
         if non_conservative(answer, truth, tolerance):
             row["non-conservative"] += 1
-            args.out.mkdir(parents=True, exist_ok=True)
-            tag = f"s{args.seed}_{i:05d}_{family}"
-            (args.out / f"{tag}.yaml").write_text(yaml.safe_dump(model.model_dump(mode="json"), sort_keys=False))  # atomic-ok: scratch output
+            tag = save(args.out, f"s{args.seed}_{i:05d}_{family}", model)
             print(f"{tag}: answer {answer}, brute force {truth}", flush=True)
     print(f"{'family':<10} {'compared':>9} {'refused':>8} {'non-conservative':>17} {'below':>6} {'CPU s':>7}")
     for name, t in tally.items():

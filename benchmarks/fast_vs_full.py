@@ -138,6 +138,13 @@ def differences(fast: dict, full: dict, tolerance: float) -> list[str]:
     return out
 
 
+def save(folder: Path, tag: str, model: dpflutter.Model) -> str:
+    """Write ``model`` to ``folder/tag.yaml`` (made if missing); returns ``tag``."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"{tag}.yaml").write_text(yaml.safe_dump(model.model_dump(mode="json"), sort_keys=False))  # atomic-ok: a study's scratch output
+    return tag
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=0)
@@ -159,8 +166,7 @@ def main() -> None:
         found = differences(fast, full, model.analysis.speed_tolerance + 1e-6)
         if found:
             tally[name]["disagree"] += 1
-            tag = f"s{args.seed}_{i:05d}_{name}"
-            (args.out / f"{tag}.yaml").write_text(yaml.safe_dump(model.model_dump(mode="json"), sort_keys=False))  # atomic-ok: a study's scratch output
+            tag = save(args.out, f"s{args.seed}_{i:05d}_{name}", model)
             (args.out / f"{tag}.json").write_text(json.dumps({"fast": fast, "full": full, "differences": found}, indent=1, default=float))  # atomic-ok: a study's scratch output
             print(f"{tag}: {'; '.join(found)}", flush=True)
     print(f"{'model':<8} {'compared':>9} {'refused':>8} {'disagree':>9}")

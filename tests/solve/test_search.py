@@ -118,15 +118,3 @@ def test_a_defective_root_on_the_coarse_grid_leaves_the_search_working():
     _, _, onsets, _ = first_onsets(matrix, speeds, start, None, TOLERANCE)
     flutter = [c for c in onsets if c.kind == "flutter"]
     assert len(flutter) == 1 and abs(flutter[0].speed - 100.0) <= TOLERANCE
-
-
-def test_root_slopes_are_exact_and_nan_where_the_eigenvectors_are_singular():
-    # A(U) = A0 + U A1 with A0 diagonal: d(root_i)/dU = (A1)_ii (first-order perturbation);
-    # an exactly singular eigenvector matrix (a second speed) has no slopes: NaN, not an exception
-    from dpflutter.solve.tracking import _root_slopes
-
-    a1 = np.array([[0.3, 2.0], [-1.0, -0.7]])
-    vectors = np.stack([np.eye(2), np.array([[1.0, 1.0], [0.0, 0.0]])]).astype(complex)
-    slopes = _root_slopes(vectors, np.stack([a1, a1]))
-    np.testing.assert_allclose(slopes[0], [0.3, -0.7], atol=1e-15)
-    assert np.all(np.isnan(slopes[1]))

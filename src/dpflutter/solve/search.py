@@ -63,9 +63,9 @@ def first_onsets(
 
 
 def spectrum(snapshot: Snapshot, rounding: float) -> Spectrum:
-    """The tracking's view of a snapshot: its upper-half roots, their vectors and slopes."""
+    """The tracking's view of a snapshot: its upper-half roots and their vectors."""
     keep = _upper_mask(snapshot.values, rounding)
-    return Spectrum(snapshot.values[keep], snapshot.right[:, keep], snapshot.values, rounding, snapshot.slopes[keep])
+    return Spectrum(snapshot.values[keep], snapshot.right[:, keep], snapshot.values, rounding)
 
 
 def crossing(onset: Onset, grid: np.ndarray, tracked: Tracked) -> Crossing:

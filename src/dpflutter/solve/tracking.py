@@ -118,31 +118,26 @@ class Spectrum:
     vectors: np.ndarray
     every: np.ndarray
     rounding: float = 0.0
-    #: d(root)/dU of the upper-half roots (c,), 1/s per m/s, if asked for (:func:`spectra`).
-    slopes: np.ndarray | None = None
 
 
 def spectra(
-    matrix: ParametricMatrix, speeds: np.ndarray, progress: Callable[[int], None] | None = None, slopes: bool = False,
+    matrix: ParametricMatrix, speeds: np.ndarray, progress: Callable[[int], None] | None = None,
     known: dict[float, Spectrum] | None = None,
 ) -> list[Spectrum]:
     """Eigenvalues and eigenvectors at ``speeds`` (batched), upper half only.
 
-    known: spectra of ``matrix`` already solved, by speed (m/s): taken as they are (with the
-    slopes they have) at the speeds they hold, and only the other speeds are solved.
+    known: spectra of ``matrix`` already solved, by speed (m/s): taken as they are at the speeds
+    they hold, and only the other speeds are solved.
 
     progress: called with the number of speeds just solved after each batch (batches hold about
     CHUNK_WORK flops, so that a large model reports every few speeds).
-    slopes: also each root's d(root)/dU = y_i A'(U) x_i, x_i the right eigenvector and y_i the
-    matching row of X^-1 (so y_i x_i = 1; first-order perturbation, Wilkinson 1965, sec. 2.8).
-    The inverse costs about a twentieth of the eigendecomposition.
     """
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     if known:
         found = [known.get(float(u)) for u in speeds]
         if progress is not None:  # the speeds already solved count as done from the start
             progress(sum(f is not None for f in found))
-        solved = iter(spectra(matrix, speeds[[f is None for f in found]], progress, slopes))
+        solved = iter(spectra(matrix, speeds[[f is None for f in found]], progress))
         return [f if f is not None else next(solved) for f in found]
     chunk = max(1, min(CHUNK, int(CHUNK_WORK / matrix.size**3)))
     out = []
@@ -151,30 +146,12 @@ def spectra(
         values, vectors = np.linalg.eig(matrix.at(part))
         rounding = matrix.rounding(part)
         keep = [_upper_mask(v, r) for v, r in zip(values, rounding)]
-        if slopes:
-            rates = _root_slopes(vectors, matrix.slope(part))
         out += [
-            Spectrum(v[k], w[:, k], v, float(r), rates[i][k] if slopes else None)
+            Spectrum(v[k], w[:, k], v, float(r))
             for i, (v, w, r, k) in enumerate(zip(values, vectors, rounding, keep))
         ]
         if progress is not None:
             progress(part.size)
-    return out
-
-
-def _root_slopes(vectors: np.ndarray, slope: np.ndarray) -> np.ndarray:
-    """d(root)/dU (s, N) from the eigenvectors (s, N, N) and dA/dU (s, N, N); NaN at a speed whose
-    eigenvector matrix is singular (a defective root: no derivative there)."""
-    try:
-        return np.sum((np.linalg.inv(vectors) @ slope) * vectors.transpose(0, 2, 1), axis=2)
-    except np.linalg.LinAlgError:  # one of the stack is singular: speed by speed
-        pass
-    out = np.full(vectors.shape[:2], np.nan, dtype=complex)
-    for i, (v, d) in enumerate(zip(vectors, slope)):
-        try:
-            out[i] = np.sum((np.linalg.inv(v) @ d) * v.T, axis=1)
-        except np.linalg.LinAlgError:
-            pass
     return out
 
 
