@@ -40,3 +40,7 @@ class StoreError(DpflutterError):
 
 class ClearanceError(DpflutterError):
     """A flutter clearance that cannot be set up: no dive speed, a sweep too short for it, a bad tolerance."""
+
+
+class OutputError(DpflutterError):
+    """An output file or folder that cannot be written: checked before the work, or failing while written."""

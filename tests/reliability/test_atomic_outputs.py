@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pytest
 
+from dpflutter.errors import OutputError
 from dpflutter.io.atomic import atomic_path, save_figure, write_text
 
 SRC = Path(__file__).resolve().parents[2] / "src" / "dpflutter"
@@ -73,7 +74,7 @@ def test_failed_figure_save_leaves_the_old_plot(tmp_path):
             Path(path).write_bytes(b"\x89PNG half")
             raise OSError("disk full")
 
-    with pytest.raises(OSError):
+    with pytest.raises(OutputError, match="vg.png: cannot write .*the old file is kept"):
         save_figure(Broken(), target)
     assert target.read_bytes() == b"old png"
 

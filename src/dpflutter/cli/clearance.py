@@ -9,7 +9,8 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
-    echo_json, echo_study_footer, execution_options, load, model_argument, netcdf_option, write_netcdf, wrote,
+    echo_json, echo_study_footer, execution_options, load, model_argument, netcdf_option, output_option, write_netcdf,
+    wrote,
 )
 from dpflutter.studies.sweep import parse_values
 
@@ -31,8 +32,7 @@ NOT_CLEARED = 1
               help="Also require every tracked mode's g <= -G up to V_D.")
 @click.option("--altitudes", "altitudes_text", default=None, metavar="START:STOP:COUNT|H1,H2,...",
               help="ISA altitudes (m) of the envelope, e.g. 0:3000:4; each is a set of cases besides the model's own.")
-@click.option("--report", "report_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-              help="Write the self-contained HTML report to FILE.")
+@output_option("--report", "report_file", "Write the self-contained HTML report to FILE.")
 @netcdf_option
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
 @execution_options

@@ -5,7 +5,8 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
-    wrote, echo_json, case_option, json_option, load, model_argument, netcdf_option, plot_option, write_netcdf,
+    wrote, echo_json, case_option, json_option, load, model_argument, netcdf_option, output_option, plot_option,
+    write_netcdf,
 )
 
 
@@ -14,8 +15,7 @@ from dpflutter.cli.options import (
 @case_option
 @json_option
 @plot_option
-@click.option("--csv", "csv_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-              help="Write the tracked curves (speed, frequency, damping per mode) to FILE.")
+@output_option("--csv", "csv_file", "Write the tracked curves (speed, frequency, damping per mode) to FILE.")
 @netcdf_option
 def command(model_file: str, case: str, as_json: bool, plot_dir: str | None, csv_file: str | None,
             netcdf_file: str | None) -> None:

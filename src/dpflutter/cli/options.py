@@ -7,6 +7,7 @@ import math
 
 import click
 
+from dpflutter.io.outputs import check_output
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES
 
@@ -19,14 +20,22 @@ case_option = click.option(
     help="coupled: wing and propellers; wing-only: clean wing; propellers-only: rigid wing.",
 )
 json_option = click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
-plot_option = click.option(
-    "--plot", "plot_dir", type=click.Path(file_okay=False, path_type=str), default=None, help="Write PNG plots into DIR."
-)
 
-netcdf_option = click.option(
-    "--netcdf", "netcdf_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-    help="Write the results as a netCDF file (an xarray Dataset; complex values as _real/_imag).",
-)
+
+def output_option(option: str, name: str, help: str, folder: bool = False, metavar: str = "FILE"):
+    """An output file (or ``folder``) option, checked while the command line is read, before any work:
+    a path that cannot be written is one line and exit code 2 (:func:`dpflutter.io.outputs.check_output`)."""
+
+    def check(ctx, param, value):
+        check_output(option, value, folder)
+        return value
+
+    return click.option(option, name, type=str, default=None, metavar=metavar, callback=check, help=help)
+
+
+plot_option = output_option("--plot", "plot_dir", "Write PNG plots into DIR.", folder=True, metavar="DIR")
+netcdf_option = output_option(
+    "--netcdf", "netcdf_file", "Write the results as a netCDF file (an xarray Dataset; complex values as _real/_imag).")
 
 
 def write_netcdf(result, path: str) -> None:
@@ -64,8 +73,7 @@ def execution_options(command):
                      help="Run on a local Dask cluster of N worker processes (default: serially)."),
         click.option("--scheduler", default=None, metavar="ADDRESS",
                      help="Run on an existing Dask scheduler, e.g. tcp://127.0.0.1:8786."),
-        click.option("--store", type=click.Path(dir_okay=False, path_type=str), default=None,
-                     help="SQLite file keeping each finished point; rerun with it to resume."),
+        output_option("--store", "store", "SQLite file keeping each finished point; rerun with it to resume."),
         click.option("--no-progress", "quiet", is_flag=True, help="No progress bar on stderr."),
     )
     for option in reversed(options):

@@ -7,7 +7,7 @@ import click
 from dpflutter.cli.options import (
     wrote,
     case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, netcdf_option,
-    plot_option, write_netcdf,
+    output_option, plot_option, write_netcdf,
 )
 from dpflutter.errors import StudyError
 from dpflutter.io.tables import study_csv, study_text
@@ -22,8 +22,7 @@ from dpflutter.studies.sweep import parse_values, sweep
               help="Values of the matching --param (inclusive linspace or a comma list), in its SI unit.")
 @case_option
 @json_option
-@click.option("--csv", "csv_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-              help="Write one row per point to FILE.")
+@output_option("--csv", "csv_file", "Write one row per point to FILE.")
 @netcdf_option
 @plot_option
 @execution_options
