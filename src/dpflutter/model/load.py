@@ -60,7 +60,17 @@ def _construct_mapping(loader: _LineLoader, node: yaml.MappingNode, deep: bool =
     return mapping
 
 
+def _construct_int(loader: _LineLoader, node: yaml.ScalarNode):
+    """An integer, or its text when Python refuses to convert it (over 4300 digits): the schema then
+    reports it, with its field and line, as too long to be a number."""
+    try:
+        return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
+    except ValueError:
+        return node.value
+
+
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_LineLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 # YAML 1.1 (PyYAML) reads 7e5 as text; YAML 1.2 and JSON read it as a number, as users mean it.
 _LineLoader.yaml_implicit_resolvers = {k: list(v) for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
 _LineLoader.add_implicit_resolver(

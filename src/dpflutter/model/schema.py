@@ -52,10 +52,25 @@ def _type_name(value: Any) -> str:
 #: (YAML 1.1) reads 7.0e5 and 1e5 as text, so files written through it quote them; any other
 #: text ("12 m", "stiff", "nan", "0x10") is refused.
 _NUMBER_TEXT = re.compile(r"\s*[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?\s*")
+#: Longest number text read (characters): the largest finite float has 309 digits, so a longer
+#: number is no model's; refusing it early also keeps clear of Python's 4300-digit limit on int().
+MAX_NUMBER_TEXT = 1000
+
+
+def _number_text(value: Any) -> bool:
+    """Whether ``value`` is number text (see _NUMBER_TEXT); text too long to be a number is refused."""
+    if not isinstance(value, str):
+        return False
+    if len(value) > MAX_NUMBER_TEXT and _NUMBER_TEXT.fullmatch(value):
+        raise PydanticCustomError(
+            "dpflutter_number", "must be a number of at most {limit} characters, got one of {size}",
+            {"limit": MAX_NUMBER_TEXT, "size": len(value)},
+        )
+    return bool(_NUMBER_TEXT.fullmatch(value))
 
 
 def _to_float(value: Any) -> float:
-    if isinstance(value, str) and _NUMBER_TEXT.fullmatch(value):
+    if _number_text(value):
         value = float(value)
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise PydanticCustomError("dpflutter_number", "must be a number, got {kind}", {"kind": _type_name(value)})
@@ -69,7 +84,7 @@ def _to_float(value: Any) -> float:
 
 
 def _to_int(value: Any) -> int:
-    if isinstance(value, str) and _NUMBER_TEXT.fullmatch(value):
+    if _number_text(value):
         value = float(value) if any(c in value for c in ".eE") else int(value)
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise PydanticCustomError("dpflutter_number", "must be a whole number (an integer), got {kind}", {"kind": _type_name(value)})
