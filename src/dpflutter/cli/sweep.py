@@ -33,8 +33,8 @@ def command(model_file, params, values, case, as_json, csv_file, netcdf_file, pl
         raise StudyError(f"give one --values per --param (got {len(params)} --param and {len(values)} --values)")
     if len(set(params)) != len(params):
         raise StudyError(f"--param given twice with the same path: {', '.join(params)}")
-    grid = {path: parse_values(text) for path, text in zip(params, values)}
     model = load(model_file)
+    grid = {path: parse_values(text, model) for path, text in zip(params, values)}
     result = sweep(model, grid, case, workers=workers, scheduler=scheduler, store=store, progress=not quiet)
     echo_study_footer(result, store)
     frame = result.to_dataframe()

@@ -97,3 +97,45 @@ def memory_problem(model, available: float | None = None) -> str | None:
         f"{batch_size(points)} speeds), more than {MEMORY_FRACTION:.0%} of the {available / GIB:.1f} GiB "
         "available; use fewer elements (docs/reliability.md)"
     )
+
+
+# ---------------------------------------------------------------------------------------------
+# Study size: a design study holds every point's validated model, its key, labels and result (and,
+# at the end, the table and JSON of all of them) in the study process. Measured with tracemalloc
+# over grid_models + run_points (store on) + to_dataframe + as_dict JSON, 3000 points of the
+# example with 0, 20 and 100 point masses (model JSON 1.3, 3.3 and 11.4 kB): 19, 32 and 117 kB a
+# point. The bound below gives 19.8, 40.9 and 125.7 kB (1.03-1.28 x the measured: an upper bound;
+# the slope is that of the two larger models, the constant makes the smallest one fit).
+
+#: Bytes a study holds per byte of a point's model (as JSON), and per point besides.
+STUDY_BYTES_PER_MODEL_BYTE = 10.5
+STUDY_BYTES_PER_POINT = 6000.0
+
+
+def study_bytes(model, points: int) -> float:
+    """Bytes a study of ``points`` points of (variants of) ``model`` holds at its peak (see above)."""
+    return points * (STUDY_BYTES_PER_MODEL_BYTE * len(model.model_dump_json()) + STUDY_BYTES_PER_POINT)
+
+
+def max_study_points(model, available: float | None = None) -> int | None:
+    """The largest study of ``model`` that fits in :data:`MEMORY_FRACTION` of the memory available (None: unknown)."""
+    available = available_memory() if available is None else available
+    if available is None:
+        return None
+    return int(MEMORY_FRACTION * available // study_bytes(model, 1))
+
+
+def study_problem(model, points: int, available: float | None = None) -> str | None:
+    """The rule text if a study of ``points`` points of ``model`` would not fit in memory, else None."""
+    if study_bytes(model, points) <= ALWAYS_AVAILABLE:
+        return None
+    available = available_memory() if available is None else available
+    limit = max_study_points(model, available)
+    if limit is None or points <= limit:
+        return None
+    return (
+        f"{points:,} points: too many for this machine: the study would hold about "
+        f"{study_bytes(model, points) / GIB:.1f} GiB ({study_bytes(model, 1) / 1e3:.0f} kB a point), more than "
+        f"{MEMORY_FRACTION:.0%} of the {available / GIB:.1f} GiB available (at most {limit:,} points here); "
+        "split the study into smaller ones on the same --store"
+    )

@@ -34,7 +34,7 @@ if TYPE_CHECKING:
 
 from dpflutter.errors import StudyError
 from dpflutter.model.atmosphere import speed_of_sound
-from dpflutter.model.schema import Model
+from dpflutter.model.schema import MAX_ITEMS, Model
 from dpflutter.studies.execution import RESULT_FIELDS, Execution, run_points
 from dpflutter.studies.sweep import as_model
 
@@ -119,13 +119,15 @@ def parse_engines(text: str) -> list[int]:
     try:
         if "-" in text:
             lo, hi = (int(v) for v in text.split("-"))
-            counts = list(range(lo, hi + 1))
+            counts = list(range(lo, min(hi, MAX_ITEMS + 1) + 1))  # never builds more than the schema allows
         else:
             counts = [int(v) for v in text.split(",")]
     except ValueError:
         counts = []
     if not counts or min(counts) < 1:
         raise StudyError(f"engines {text!r}: expected a range like 1-5 or a comma list of whole numbers >= 1")
+    if max(counts) > MAX_ITEMS:
+        raise StudyError(f"engines {text!r}: at most {MAX_ITEMS} propellers per model (the schema's limit)")
     return counts
 
 

@@ -28,21 +28,33 @@ from dpflutter.studies.execution import NUMERIC_FIELDS, RESULT_FIELDS, Execution
 from dpflutter.studies.paths import check_path, with_values
 
 
-def parse_values(text: str) -> np.ndarray:
+def parse_values(text: str, model: Model | None = None) -> np.ndarray:
     """``"start:stop:count"`` (inclusive, ``np.linspace``) or ``"v1,v2,..."`` -> values.
 
     Grid values are rounded to 12 significant digits, so 0.1:0.9:5 gives 0.3, not 0.30000000000000004.
+    model: the swept model; a count too large for a study of it in this machine's memory is
+    refused before anything is made (:func:`dpflutter.model.resources.study_problem`).
     """
     try:
         if ":" in text:
             start, stop, count = text.split(":")
-            if int(count) < 1:
+            if len(count) > 30 or int(count) < 1:
                 raise ValueError
+            if model is not None:
+                _check_size(model, int(count), f"--values {text}")
             grid = np.linspace(float(start), float(stop), int(count))
             return np.array([float(f"{v:.12g}") for v in grid])
         return np.array([float(v) for v in text.split(",")])
     except ValueError:
         raise StudyError(f"values {text!r}: expected start:stop:count (count >= 1) or a comma list of numbers") from None
+
+
+def _check_size(model: Model, points: int, what: str) -> None:
+    from dpflutter.model.resources import study_problem
+
+    problem = study_problem(model, points)
+    if problem:
+        raise StudyError(f"{what}: {problem}")
 
 
 def as_model(model: Model | str | os.PathLike) -> Model:
@@ -120,6 +132,8 @@ def grid_models(model: Model, params: Mapping[str, Sequence[float]]) -> tuple[tu
     for path, v in zip(paths, values):
         if v.ndim != 1 or v.size == 0 or not np.issubdtype(v.dtype, np.number):
             raise StudyError(f"{path}: values must be a non-empty list of numbers, got {params[path]!r}")
+    _check_size(model, int(np.prod([v.size for v in values], dtype=float)), "the grid " + " x ".join(
+        f"{v.size:,} {p}" for p, v in zip(paths, values)))
     data = model.model_dump(mode="json")
     models, labels = [], []
     for index in np.ndindex(*(v.size for v in values)):
