@@ -230,23 +230,27 @@ def test_staggered_propellers_do_not_overlap():
 def test_memory_estimate_refuses_oversized_models(monkeypatch):
     data = example()
     data["wing"]["elements"] = 200
-    n = resources.state_size(200, 1)
-    assert n == 2 * (6 * 2 * 200 + 2 * 1) + 4 * 200
-    need = resources.memory_estimate(200, 1, 146)
-    assert need == pytest.approx(16 * 64 * n**2 + 2 * 16 * 147 * n)
-    monkeypatch.setattr(resources, "available_memory", lambda: 24 * resources.GIB)
+    model = model_from_data(data, check_memory=False)
+    # auto basis: tracked modes + 4 = 14 structural modes, Wagner lags kept whole (4 per element)
+    assert resources.basis_modes(model) == 14
+    n = resources.state_size(model, 14)
+    assert n == 2 * 14 + 4 * 200
+    need = resources.memory_estimate(model)
+    speeds = 146 + 101 + 1  # requested speeds, uniform tracking fill, 0 m/s
+    assert need == pytest.approx(16 * speeds * n * (n - 14 + 10 + 1) + 40 * 1 * n**2)  # one speed a batch at N = 828
+    monkeypatch.setattr(resources, "available_memory", lambda: 4 * resources.GIB)
     with pytest.raises(ModelError) as info:
         model_from_data(data, "m.yaml")
     [line] = info.value.problems
     assert line.startswith("m.yaml: wing.elements: value 200: too large for this machine")
-    assert f"{need / resources.GIB:.1f} GiB" in line and "50%" in line
+    assert f"{need / resources.GIB:.1f} GiB" in line and "50%" in line and "limit 2.0 GiB" in line
     # the same model fits on a machine with enough memory, and without the check
     monkeypatch.setattr(resources, "available_memory", lambda: 1024 * resources.GIB)
     assert model_from_data(data).wing.elements == 200
     monkeypatch.setattr(resources, "available_memory", lambda: 1.0)
     assert model_from_data(data, check_memory=False).wing.elements == 200
-    # the batch follows the number of speeds when it is smaller than 64
-    assert resources.batch_size(3) == 4 and resources.batch_size(1000) == 64
+    # the batch of the eigen solve follows the solver's: 64 speeds for small matrices, 1 from N = 600
+    assert resources.chunk_size(48) == 64 and resources.chunk_size(828) == 1
 
 
 def test_available_memory_is_sensible():

@@ -218,7 +218,7 @@ def test_extreme_models_finish_with_an_answer_or_a_clear_message(name):
 
 
 def test_200_elements_are_refused_clearly_or_assembled(tmp_path):
-    """200 elements: the sweep needs ~30 GiB, refused on a 24 GiB machine with the estimate.
+    """200 elements: the sweep needs about 2.6 GiB (auto basis of 14 modes), refused where that is more than half the memory.
 
     Where it fits, the structure still assembles to finite matrices (the full sweep at 200
     elements takes far longer than a test may: see the performance issue).
@@ -229,8 +229,8 @@ def test_200_elements_are_refused_clearly_or_assembled(tmp_path):
 
     data = _example()
     data["wing"]["elements"] = 200
-    need = resources.memory_estimate(200, 1, data["flight"]["speed_points"])
-    assert 25 < need / resources.GIB < 35
+    need = resources.memory_estimate(model_from_data(data, check_memory=False))
+    assert 2 < need / resources.GIB < 4  # 248 speeds x (N = 828) x 825 kept entries, 16 bytes each
     path = tmp_path / "big.yaml"
     path.write_text(yaml.safe_dump(data))
     available = resources.available_memory()

@@ -1,21 +1,30 @@
-"""Will a model fit in memory? The estimate behind the loader's refusal of oversized models.
+"""Will a model fit in memory? The estimates behind the refusal of oversized models and studies.
 
-The flutter sweep (``solve.tracking.eigenvalues``) builds the state matrix at a batch of speeds
-at once: a (batch, N, N) array, N = 2 n + n_lag with n = 12 E + 2 P structural coordinates
-(6 DOFs on each of the 2 E free nodes of E three-node elements, pitch and yaw of P propellers)
-and n_lag = 4 E Wagner lag states (two per strip, one strip per free node):
+**One analysis.** The flutter sweep (``analysis.sweep.solve``) keeps, for every speed of its
+tracking grid, the upper half of the spectrum with its eigenvectors (``solve.tracking.spectra``:
+c = n_b + n_lag roots of N entries each) and the tracked modes' eigenvectors (m of N), and solves
+the state matrices in batches of ``chunk`` speeds (``np.linalg.eig`` on a (chunk, N, N) stack):
 
-    N = 2 (6 * 2 E + 2 P) + 4 E,     bytes = 16 * batch * N^2 + 2 * 16 * speeds * N,
+    N = 2 n_b + n_lag,   c = n_b + n_lag,   n_lag = 4 E,
+    bytes = 16 (s + 1) N (c + m + 1) + 40 chunk N^2,
 
-counting each entry as a complex number (16 bytes; the matrices are real, but LAPACK's copies
-and workspace take about as much again, so 16 bytes per entry bounds the measured peak: 0.58 GB
-resident against an estimate of 0.73 GB for E = 30, batch 64) plus the eigenvalues of the whole
-sweep, twice (all roots and tracked roots). batch = min(64, speed_points + 1): the sweep's chunk
-of speeds, and the sweep has the speed points plus V = 0.
+16 bytes a complex entry (the all-roots row is the "+ 1"; 40 = the real stack, 8, plus the complex
+vectors and LAPACK's copy, 2 x 16). n_b is the size of the structural basis the analysis runs on:
+``analysis.reduced_modes`` when it is a number, the full order (``schema.structural_dofs``: 12 per
+element less the rigid law components' constraints, 2 per propeller) for ``full``, and for ``auto`` the first basis
+of the choice, m + 4 modes (``analysis.basis.MARGIN_MODES``), capped at full order (a model that
+needs a larger basis takes more: the refusal at half the memory leaves room for one doubling).
+m = ``analysis.tracked_modes``; s = speed_points + 101 + 1 bounds the tracking grid (the requested
+speeds, at most ``MIN_TRACKING`` = 101 uniform speeds filling below and between them, and 0 m/s).
+
+Measured (``benchmarks/memory_peaks.py``: peak resident set of one ``analyze`` less the process
+before it) against this estimate: table in docs/reliability.md; within 1.5 x on every case, from
+the example (5 elements, 146 speeds) to 100,000 speeds. ``tests/reliability/test_memory_estimate.py``
+checks the formula against the recorded peaks.
 
 A model is refused when the estimate exceeds :data:`MEMORY_FRACTION` of the memory available
 now (``MemAvailable``, or a lower cgroup limit). Half leaves room for the rest of the process,
-for the operating system, and for a second worker of a parallel study on the same machine.
+for the operating system, for a larger basis, and for a second worker of a parallel study.
 """
 
 from __future__ import annotations
@@ -25,28 +34,47 @@ from pathlib import Path
 
 #: Share of the available memory one analysis may plan to use.
 MEMORY_FRACTION = 0.5
-#: Speeds per batched eigenvalue call, as in ``dpflutter.solve.tracking.CHUNK``.
-BATCH = 64
 GIB = 1024.0**3
+#: Extra modes of the first ``auto`` basis beyond the tracked ones (analysis.basis.MARGIN_MODES).
+MARGIN_MODES = 4
+#: Most uniform speeds the tracking grid adds to the requested ones (analysis.sweep.MIN_TRACKING).
+MIN_TRACKING = 101
 
 
-def state_size(elements: int, propellers: int) -> int:
-    """Dimension N of the coupled state matrix (see the module docstring)."""
-    return 2 * (6 * 2 * elements + 2 * propellers) + 4 * elements
+def state_size(model, modes: int | None = None) -> int:
+    """Dimension N of the state matrix on a basis of ``modes`` structural modes (None: full order)."""
+    from dpflutter.model.schema import structural_dofs
+
+    return 2 * (structural_dofs(model) if modes is None else modes) + 4 * model.wing.elements
 
 
-def batch_size(speed_points: int) -> int:
-    try:  # follow the solver if its chunk changes
-        from dpflutter.solve.tracking import CHUNK
-    except Exception:  # pragma: no cover - the solver is always importable in practice
-        CHUNK = BATCH
-    return max(1, min(int(CHUNK), speed_points + 1))
+def basis_modes(model) -> int:
+    """Structural modes n_b of the basis the sweep runs on (see the module docstring)."""
+    from dpflutter.model.schema import structural_dofs
+
+    full = structural_dofs(model)
+    setting = model.analysis.reduced_modes
+    if setting == "full":
+        return full
+    if setting == "auto":
+        return min(full, model.analysis.tracked_modes + MARGIN_MODES)
+    return min(full, int(setting))
 
 
-def memory_estimate(elements: int, propellers: int, speed_points: int) -> float:
-    """Bytes the flutter sweep of such a model needs at its peak (module docstring)."""
-    n = state_size(elements, propellers)
-    return 16.0 * batch_size(speed_points) * n * n + 2 * 16.0 * (speed_points + 1) * n
+def chunk_size(n: int) -> int:
+    """Speeds per batched eigen solve of an n x n state matrix (``solve.tracking.spectra``)."""
+    from dpflutter.solve.tracking import CHUNK, CHUNK_WORK
+
+    return max(1, min(CHUNK, int(CHUNK_WORK / n**3)))
+
+
+def memory_estimate(model) -> float:
+    """Bytes the flutter sweep of ``model`` needs at its peak (module docstring)."""
+    modes = basis_modes(model)
+    n = state_size(model, modes)
+    kept = n - modes + model.analysis.tracked_modes + 1
+    speeds = model.flight.speed_points + MIN_TRACKING + 1
+    return 16.0 * speeds * n * kept + 40.0 * chunk_size(n) * n * n
 
 
 def available_memory() -> float | None:
@@ -80,22 +108,21 @@ ALWAYS_AVAILABLE = 64 * 2**20
 
 def memory_problem(model, available: float | None = None) -> str | None:
     """The rule text if ``model``'s sweep would need more than its share of memory, else None."""
-    elements, props, points = model.wing.elements, len(model.propellers), model.flight.speed_points
-    need = memory_estimate(elements, props, points)
+    need = memory_estimate(model)
     if available is None:
         if need <= ALWAYS_AVAILABLE:
             return None  # no need to ask the system (it costs ~1 ms a model in a study)
         available = available_memory()
-    if available is None:
+    if available is None or need <= MEMORY_FRACTION * available:
         return None
-    if need <= MEMORY_FRACTION * available:
-        return None
-    n = state_size(elements, props)
+    elements, props = model.wing.elements, len(model.propellers)
+    modes = basis_modes(model)
     return (
         f"too large for this machine: the flutter sweep would need about {need / GIB:.1f} GiB "
-        f"(state matrix N = {n} for {elements} elements and {props} propellers, batch of "
-        f"{batch_size(points)} speeds), more than {MEMORY_FRACTION:.0%} of the {available / GIB:.1f} GiB "
-        "available; use fewer elements (docs/reliability.md)"
+        f"(state matrix N = {state_size(model, modes)} on {modes} structural modes for {elements} elements "
+        f"and {props} propellers, {model.flight.speed_points} speeds), more than {MEMORY_FRACTION:.0%} of the "
+        f"{available / GIB:.1f} GiB available (limit {MEMORY_FRACTION * available / GIB:.1f} GiB); use fewer "
+        "speed_points or elements (docs/reliability.md)"
     )
 
 
