@@ -34,6 +34,10 @@ class StudyError(DpflutterError):
     """A design study that cannot be set up: unknown field path, bad value list, layout that does not fit."""
 
 
+class ClusterError(StudyError):
+    """A Dask cluster that stopped serving a study: scheduler lost, workers dead or never started, no progress."""
+
+
 class StoreError(DpflutterError):
     """A result store that cannot be used: not a dpflutter store, or in use by another study."""
 

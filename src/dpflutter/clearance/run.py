@@ -153,6 +153,7 @@ def flutter_clearance(
     scheduler: str | None = None,
     store: str | os.PathLike | None = None,
     progress: bool = False,
+    patience: float | None = None,
 ) -> ClearanceResult:
     """Clear the model for flutter, whirl flutter and divergence (docs/clearance.md).
 
@@ -166,7 +167,7 @@ def flutter_clearance(
     cases = case_matrix(base, altitudes)
     models = case_models(base, cases)
     sweep_covers(base, cases, models, rules)
-    execution = Execution(workers=workers, scheduler=scheduler, store=store, progress=progress)
+    execution = Execution(workers=workers, scheduler=scheduler, store=store, progress=progress, patience=patience)
     labels = [{"clearance_case": c.name} for c in cases]
     outcome = run_points(models, labels, CASE, execution, description="clearance", point=case_point)
     tolerance = base.analysis.speed_tolerance

@@ -37,7 +37,7 @@ NOT_CLEARED = 1
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
 @execution_options
 def command(model_file, dive_speed, speed_measure, factor, failure_factor, damping_margin, altitudes_text, report_file,
-            netcdf_file, as_json, workers, scheduler, store, quiet) -> None:
+            netcdf_file, as_json, workers, scheduler, store, patience, quiet) -> None:
     """Clear the model for flutter, whirl flutter and divergence up to FACTOR x V_D, case by case."""
     from dpflutter.clearance.run import flutter_clearance
 
@@ -45,7 +45,7 @@ def command(model_file, dive_speed, speed_measure, factor, failure_factor, dampi
     altitudes = None if altitudes_text is None else [float(h) for h in parse_values(altitudes_text)]
     result = flutter_clearance(model, dive_speed, measure=speed_measure, factor=factor, failure_factor=failure_factor,
                        damping_margin=damping_margin, altitudes=altitudes, workers=workers, scheduler=scheduler,
-                       store=store, progress=not quiet)
+                       store=store, progress=not quiet, patience=patience)
     echo_study_footer(result, store)
     if netcdf_file:
         write_netcdf(result, netcdf_file)

@@ -27,11 +27,12 @@ from dpflutter.studies.layouts import PLACEMENTS, layouts, parse_engines
 @plot_option
 @execution_options
 def command(model_file, engines_text, placement, clearance, tip_mach, case, as_json, plot_dir,
-            workers, scheduler, store, quiet) -> None:
+            workers, scheduler, store, patience, quiet) -> None:
     """Scale the first propeller to N engines of equal total disc area and find each critical speed."""
     model = load(model_file)
     result = layouts(model, parse_engines(engines_text), placement, case, tip_mach=tip_mach, clearance=clearance,
-                     workers=workers, scheduler=scheduler, store=store, progress=not quiet)
+                     workers=workers, scheduler=scheduler, store=store, progress=not quiet,
+                     patience=patience)
     echo_study_footer(result, store)
     if plot_dir:
         from dpflutter.plot.studies import write_layouts

@@ -67,13 +67,15 @@ def _finite(data):
 
 
 def execution_options(command):
-    """``--workers``, ``--scheduler``, ``--store`` and ``--no-progress`` of the design studies."""
+    """``--workers``, ``--scheduler``, ``--store``, ``--patience`` and ``--no-progress`` of the design studies."""
     options = (
         click.option("--workers", type=click.IntRange(1, 4096), default=None,
                      help="Run on a local Dask cluster of N worker processes (default: serially)."),
         click.option("--scheduler", default=None, metavar="ADDRESS",
                      help="Run on an existing Dask scheduler, e.g. tcp://127.0.0.1:8786."),
         output_option("--store", "store", "SQLite file keeping each finished point; rerun with it to resume."),
+        click.option("--patience", type=click.FloatRange(0.1, 1e5), default=None, metavar="SECONDS",
+                     help="On Dask: stop when no worker is connected or no task finishes for this long (default 60)."),
         click.option("--no-progress", "quiet", is_flag=True, help="No progress bar on stderr."),
     )
     for option in reversed(options):

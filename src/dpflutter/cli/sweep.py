@@ -27,7 +27,7 @@ from dpflutter.studies.sweep import parse_values, sweep
 @plot_option
 @execution_options
 def command(model_file, params, values, case, as_json, csv_file, netcdf_file, plot_dir, workers, scheduler, store,
-            quiet) -> None:
+            patience, quiet) -> None:
     """Critical, flutter and divergence speeds over a grid of values of model fields."""
     if len(params) != len(values):
         raise StudyError(f"give one --values per --param (got {len(params)} --param and {len(values)} --values)")
@@ -35,7 +35,8 @@ def command(model_file, params, values, case, as_json, csv_file, netcdf_file, pl
         raise StudyError(f"--param given twice with the same path: {', '.join(params)}")
     model = load(model_file)
     grid = {path: parse_values(text, model) for path, text in zip(params, values)}
-    result = sweep(model, grid, case, workers=workers, scheduler=scheduler, store=store, progress=not quiet)
+    result = sweep(model, grid, case, workers=workers, scheduler=scheduler, store=store, progress=not quiet,
+                   patience=patience)
     echo_study_footer(result, store)
     frame = result.to_dataframe()
     if csv_file:

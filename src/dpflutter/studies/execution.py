@@ -14,6 +14,7 @@ backend (tests/studies/test_backends.py): the same function runs on the same val
 
 from __future__ import annotations
 
+import asyncio
 import math
 import os
 import time
@@ -24,7 +25,7 @@ from typing import Callable, Iterator, Sequence
 
 import numpy as np
 
-from dpflutter.errors import DpflutterError, ModelWarning, StudyError
+from dpflutter.errors import ClusterError, DpflutterError, ModelWarning, StudyError
 from dpflutter.model.schema import CASES, Model, case_problem
 from dpflutter.studies.progress import progress_bar
 from dpflutter.studies.store import Store, point_key
@@ -43,6 +44,16 @@ TASK_SECONDS = 0.5
 #: Start-up of a local Dask cluster, s (2 workers on this kind of machine: 2-4 s measured): a
 #: study whose remaining points take less than this serially is run serially.
 DASK_STARTUP = 3.0
+
+#: Seconds a Dask study waits with no worker connected, or with no task finishing, before it stops
+#: with ClusterError (unless a task is expected to take longer: then ten tasks' time). A local
+#: worker starts in 2-4 s and a restarted one as fast; a task holds TASK_SECONDS of work: a minute
+#: without either is a cluster that is not coming back, not a slow one.
+PATIENCE = 60.0
+#: What a timed-out Dask call raises (the same class from Python 3.11).
+TIMEOUTS = (TimeoutError, asyncio.TimeoutError)
+#: Seconds between two looks at the futures and the cluster while waiting.
+POLL = 0.1
 
 #: Environment that pins BLAS/OpenMP to one thread (as Dask's nanny does for its workers).
 ONE_THREAD = {name: "1" for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
@@ -94,18 +105,23 @@ class Execution:
     """Where points run: ``workers`` local Dask processes, or the Dask scheduler at ``scheduler``.
 
     Neither (the default): serially in this process. ``store``: path of the result store.
+    ``patience``: seconds a Dask study waits with no worker or no finished task before it stops
+    (default :data:`PATIENCE`, or ten times a task's expected duration when that is longer).
     """
 
     workers: int | None = None
     scheduler: str | None = None
     store: str | os.PathLike | None = None
     progress: bool = False
+    patience: float | None = None
 
     def __post_init__(self):
         if self.workers is not None and self.scheduler is not None:
             raise StudyError("give either workers (a local cluster) or scheduler (an existing one), not both")
         if self.workers is not None and not (isinstance(self.workers, int) and self.workers >= 1):
             raise StudyError(f"workers = {self.workers!r}: must be a whole number >= 1")
+        if self.patience is not None and not (isinstance(self.patience, (int, float)) and 0 < self.patience < 1e6):
+            raise StudyError(f"patience = {self.patience!r}: must be a number of seconds in (0, 1e6)")
 
 
 @dataclass(frozen=True)
@@ -150,8 +166,18 @@ def run_points(
 
         with progress_bar(len(pending), len(pending) - len(todo), description, execution.progress) as bar:
             if todo:
-                _compute([(models[i], case) for _, i in todo], [k for k, _ in todo], execution, finish, point)
+                try:
+                    _compute([(models[i], case) for _, i in todo], [k for k, _ in todo], execution, finish, point)
+                except ClusterError as exc:
+                    raise ClusterError(f"{exc.problems[0]}; {_kept(len(done), len(pending), execution.store)}") from None
     return Outcome([done[k] for k in keys], len(todo), len(pending) - len(todo), time.perf_counter() - start)
+
+
+def _kept(done: int, total: int, store) -> str:
+    """What a study that stopped early kept: its finished points, in the store if there is one."""
+    if store is None:
+        return f"{done} of {total} points were finished; without a store they are not kept"
+    return f"{done} of {total} points are in the store {store}; run again with it to compute the rest"
 
 
 @contextmanager
@@ -185,77 +211,201 @@ def _compute(items: list[tuple[Model, str]], keys: list[str], execution: Executi
         for key, item in zip(keys[1:], items[1:]):
             finish(key, evaluate_batch([item], point)[0])
         return
-    with _client(execution) as client:
+    size = max(1, round(TASK_SECONDS / max(seconds, 1e-6)))
+    patience = execution.patience or max(PATIENCE, 10 * size * seconds)
+    with _client(execution, patience) as client:
         slots = max(1, sum(w["nthreads"] for w in client.scheduler_info()["workers"].values()))
         rest = list(zip(keys[1:], items[1:]))
-        size = max(1, min(round(TASK_SECONDS / max(seconds, 1e-6)), math.ceil(len(rest) / (4 * slots))))
+        size = min(size, math.ceil(len(rest) / (4 * slots)))
         batches = [rest[i:i + size] for i in range(0, len(rest), size)]
-        _run_batches(client, batches, finish, point)
+        _run_batches(client, batches, finish, point, patience, shared=execution.scheduler is not None)
 
 
-def _run_batches(client, batches: list[list[tuple[str, tuple[Model, str]]]], finish, point: Point | None = None) -> None:
-    from distributed import as_completed
+def _run_batches(client, batches: list[list[tuple[str, tuple[Model, str]]]], finish, point: Point | None = None,
+                 patience: float = PATIENCE, shared: bool = False) -> None:
+    """Send the batches, store each result as it arrives; never wait forever.
 
+    Raises ClusterError (one line) when the scheduler is lost, a task's workers kept dying
+    (Dask's KilledWorker), no worker is connected for ``patience`` seconds, or no task finishes
+    for ``patience`` seconds. ``shared``: the cluster outlives the study (a scheduler it was given),
+    so the tasks left are cancelled when the study stops; a local cluster is closed whole instead.
+    """
     names = [f"dpflutter-{batch[0][0][:16]}-{len(batch)}" for batch in batches]
     work = [[item for _, item in batch] for batch in batches]
     futures = client.map(evaluate_batch, work, [point] * len(work), key=names)
     batch_of = {future.key: batch for future, batch in zip(futures, batches)}
+    pending = set(futures)
+    progress = workers_seen = time.monotonic()
     try:
-        for future, results in as_completed(futures, with_results=True):
-            for (key, _), result in zip(batch_of[future.key], results):
-                finish(key, result)
-    finally:
-        client.cancel(futures)
+        while pending:
+            done = [future for future in pending if future.done()]
+            for future in done:
+                pending.discard(future)
+                for (key, _), result in zip(batch_of[future.key], _result(future)):
+                    finish(key, result)
+            now = time.monotonic()
+            if done:
+                progress = now
+            if client.status != "running":
+                raise ClusterError(f"lost the Dask scheduler {_address(client)} (client {client.status})")
+            if client.scheduler_info().get("workers"):
+                workers_seen = now
+            elif now - workers_seen > patience:
+                raise ClusterError(f"no Dask worker connected for {patience:.0f} s (they died or never started)")
+            if now - progress > patience:
+                raise ClusterError(f"no task finished for {patience:.0f} s on the Dask cluster (stalled)")
+            if not done:
+                time.sleep(POLL)
+    except BaseException:
+        if shared and client.status == "running":
+            try:  # a shared cluster keeps running: release its workers now (a local one is closed whole)
+                client.cancel(list(pending), force=True)
+            except Exception:  # noqa: BLE001 - a scheduler going away while we leave: nothing left to cancel
+                pass
+        raise
+
+
+def _result(future) -> list[dict]:
+    """The results of a finished batch; a cancelled or killed one as ClusterError, a bug as itself."""
+    from distributed import KilledWorker
+
+    if future.cancelled():
+        raise ClusterError(f"lost the Dask scheduler: its tasks were cancelled ({_reason(future)})")
+    try:
+        return future.result()
+    except KilledWorker as exc:
+        tries = exc.args[2] + 1 if len(exc.args) > 2 and isinstance(exc.args[2], int) else "several"
+        raise ClusterError(
+            f"Dask workers died {tries} times running the same batch of points (KilledWorker; Dask's "
+            "distributed.scheduler.allowed-failures): a point may need more memory than a worker has"
+        ) from None
+
+
+def _reason(future) -> str:
+    exc = future._state.exception  # the FutureCancelledError, which says why
+    return " ".join(str(getattr(exc, "reason", None) or exc or "cancelled").split())
+
+
+def _address(client) -> str:
+    return str(getattr(client.scheduler, "address", None) or "")
 
 
 @contextmanager
-def _interrupts_ignored():
-    """SIGINT ignored while processes start: they inherit the disposition (Python keeps an ignored
-    SIGINT ignored), so a terminal's Ctrl-C, sent to the whole process group, reaches only the study
-    process, which cancels the work and closes the cluster: no traceback from every worker."""
+def _workers_deaf_to_ctrl_c():
+    """Every process multiprocessing spawns meanwhile starts with SIGINT blocked (the signal mask
+    survives fork and exec, and Python does not unblock it): Dask's worker processes, spawned from
+    its own threads, then never see a terminal's Ctrl-C (sent to the whole process group). Only
+    the study process does, at any moment, the cluster's start included; it cancels the work and
+    closes the cluster, with no traceback from every worker. (Setting SIGINT to SIG_IGN instead,
+    which children inherit too, would make the study itself deaf while the cluster starts.)"""
+    import multiprocessing.util as util
     import signal
-    import threading
 
-    if threading.current_thread() is not threading.main_thread():
+    if not hasattr(signal, "pthread_sigmask"):  # Windows: no process groups, no such Ctrl-C
         yield
         return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    original = util.spawnv_passfds
+
+    def spawn(*args, **kwargs):
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            return original(*args, **kwargs)
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+    util.spawnv_passfds = spawn
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        util.spawnv_passfds = original
+
+
+def _start_local(execution: Execution, patience: float):
+    """A new LocalCluster, started in a helper thread so that this (main) thread stays free to take a
+    Ctrl-C at once: an interrupted start raises KeyboardInterrupt within POLL seconds, and the
+    cluster is closed in the background as soon as it exists."""
+    import logging
+    import threading
+
+    from distributed import LocalCluster
+
+    made: dict = {}
+
+    def start() -> None:
+        try:
+            # everything on 127.0.0.1: the scheduler, the workers and Dask's HTTP servers (dashboard on a
+            # free port: a second study's default 8787 would be taken)
+            made["cluster"] = LocalCluster(
+                n_workers=execution.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0",
+                silence_logs=logging.ERROR, env=ONE_THREAD, timeout=patience,
+            )
+        except BaseException as exc:  # noqa: BLE001 - reported by the waiting thread
+            made["error"] = exc
+        if made.get("abandoned") and "cluster" in made:
+            made["cluster"].close()
+
+    thread = threading.Thread(target=start, name="dpflutter-cluster-start", daemon=True)
+    thread.start()
+    try:
+        while thread.is_alive():
+            thread.join(POLL)
+    except KeyboardInterrupt:
+        made["abandoned"] = True
+        if "cluster" in made:
+            made["cluster"].close()
+        raise
+    error = made.get("error")
+    if error is None:
+        return made["cluster"]
+    if isinstance(error, TIMEOUTS):
+        raise ClusterError(f"workers = {execution.workers}: the local Dask workers did not start within "
+                           f"{patience:.0f} s") from None
+    if isinstance(error, RuntimeError):  # Dask's "Nanny failed to start": a worker process died starting
+        raise StudyError(
+            f"workers = {execution.workers}: the local Dask cluster did not start ({error}); from a script, call the "
+            "study under 'if __name__ == \"__main__\":' (Dask starts each worker by importing the script again)"
+        ) from error
+    raise error
 
 
 @contextmanager
-def _client(execution: Execution):
+def _client(execution: Execution, patience: float = PATIENCE):
     """A Dask client on a new local cluster (closed afterwards) or on the given scheduler."""
-    import logging
-
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     if execution.scheduler is not None:
         try:
             client = Client(execution.scheduler, timeout="10s")
         except (OSError, TimeoutError) as exc:
             raise StudyError(f"scheduler {execution.scheduler}: cannot connect ({exc})") from None
-        with client:
+        try:
             if not client.scheduler_info()["workers"]:
-                client.wait_for_workers(1, timeout=60)
+                try:
+                    client.wait_for_workers(1, timeout=patience)
+                except TIMEOUTS:
+                    raise ClusterError(f"scheduler {execution.scheduler}: no worker joined within {patience:.0f} s") from None
             yield client
+        finally:
+            _close(client)
         return
+    with _workers_deaf_to_ctrl_c():
+        cluster = _start_local(execution, patience)
+        try:
+            client = Client(cluster)
+            try:
+                yield client
+            finally:
+                _close(client)
+        finally:
+            cluster.close()  # no time limit: a local cluster always closes, and a cut-short close leaves workers behind
+
+
+def _close(thing) -> None:
+    """Close a Dask client or cluster, bounded in time, whatever state its scheduler is in."""
     try:
-        with _interrupts_ignored():  # the worker processes inherit it: Ctrl-C stops the study, not them
-            # dashboard_address ":0": its HTTP server, which Dask starts even without a dashboard,
-            # on a free port; the default 8787 of a second study running at the same time is taken,
-            # and Dask then writes a warning to stderr
-            cluster = LocalCluster(
-                n_workers=execution.workers, threads_per_worker=1, processes=True, dashboard_address=":0",
-                silence_logs=logging.ERROR, env=ONE_THREAD,
-            )
-    except RuntimeError as exc:  # Dask's "Nanny failed to start": a worker process died starting
-        raise StudyError(
-            f"workers = {execution.workers}: the local Dask cluster did not start ({exc}); from a script, call the "
-            "study under 'if __name__ == \"__main__\":' (Dask starts each worker by importing the script again)"
-        ) from exc
-    with cluster, Client(cluster) as client:
-        yield client
+        thing.close(timeout=5)
+    except TypeError:  # a close() without a timeout
+        thing.close()
+    except Exception:  # noqa: BLE001 - a lost scheduler: nothing to close cleanly
+        pass

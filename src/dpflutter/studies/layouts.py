@@ -179,6 +179,7 @@ def layouts(
     scheduler: str | None = None,
     store: str | os.PathLike | None = None,
     progress: bool = False,
+    patience: float | None = None,
 ) -> LayoutResult:
     """Critical speeds of the layouts with each number of ``engines`` (paper Fig. 9).
 
@@ -188,6 +189,6 @@ def layouts(
     counts = [int(n) for n in engines]
     models = [layout_model(base, n, placement, tip_mach, clearance) for n in counts]
     labels = [{"engines": n, "placement": placement} for n in counts]
-    execution = Execution(workers=workers, scheduler=scheduler, store=store, progress=progress)
+    execution = Execution(workers=workers, scheduler=scheduler, store=store, progress=progress, patience=patience)
     outcome = run_points(models, labels, case, execution, description="layouts")
     return LayoutResult(counts, placement, case, models, outcome.results, outcome.computed, outcome.reused, outcome.seconds)

@@ -152,14 +152,17 @@ def sweep(
     scheduler: str | None = None,
     store: str | os.PathLike | None = None,
     progress: bool = False,
+    patience: float | None = None,
 ) -> SweepResult:
     """Critical speeds over the grid of ``params`` ({field path: values}; two paths make a map).
 
     workers: run on a local Dask cluster of that many processes; scheduler: address of an
     existing Dask scheduler (``tcp://host:8786``); neither: serially here. store: SQLite file
     where each finished point is kept (a rerun with the same store computes only what is missing).
+    patience: seconds a Dask study waits with no worker or no finished task before it stops with
+    one line (ClusterError; default 60 s, or ten tasks' expected time if longer).
     """
     paths, values, models, labels = grid_models(as_model(model), params)
-    execution = Execution(workers=workers, scheduler=scheduler, store=store, progress=progress)
+    execution = Execution(workers=workers, scheduler=scheduler, store=store, progress=progress, patience=patience)
     outcome = run_points(models, labels, case, execution, description="sweep")
     return SweepResult(paths, values, case, outcome.results, outcome.computed, outcome.reused, outcome.seconds)
