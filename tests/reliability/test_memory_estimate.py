@@ -50,5 +50,5 @@ def test_the_largest_grids_are_refused_where_they_do_not_fit(monkeypatch):
     measured_per_speed = 0.237e9 / (146 + 101 + 1)
     assert 1 / 1.5 < need / (measured_per_speed * (100000 + 101 + 1)) < 1.5
     monkeypatch.setattr(resources, "available_memory", lambda: 24 * resources.GIB)
-    with pytest.raises(ModelError, match=r"too large for this machine: .* limit 12\.0 GiB"):
+    with pytest.raises(ModelError, match=r"too large for this machine: .* \(limit 12\.0 GiB\)"):
         model_from_data(data, "m.yaml")
