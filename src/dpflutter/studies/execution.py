@@ -338,12 +338,15 @@ def _start_local(execution: Execution, patience: float):
             made["cluster"] = LocalCluster(
                 n_workers=execution.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                 dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0",
-                silence_logs=logging.ERROR, env=ONE_THREAD, timeout=patience,
+                silence_logs=logging.CRITICAL, env=ONE_THREAD, timeout=patience,
             )
         except BaseException as exc:  # noqa: BLE001 - reported by the waiting thread
             made["error"] = exc
         if made.get("abandoned") and "cluster" in made:
-            made["cluster"].close()
+            try:
+                made["cluster"].close()
+            except BaseException:  # noqa: BLE001 - the process is exiting under it: its exit closes the workers
+                pass
 
     thread = threading.Thread(target=start, name="dpflutter-cluster-start", daemon=True)
     thread.start()
@@ -363,15 +366,40 @@ def _start_local(execution: Execution, patience: float):
                            f"{patience:.0f} s") from None
     if isinstance(error, RuntimeError):  # Dask's "Nanny failed to start": a worker process died starting
         raise StudyError(
-            f"workers = {execution.workers}: the local Dask cluster did not start ({error}); from a script, call the "
-            "study under 'if __name__ == \"__main__\":' (Dask starts each worker by importing the script again)"
+            f"workers = {execution.workers}: the local Dask cluster did not start ({error}): a worker process died "
+            "while starting; from a script, call the study under 'if __name__ == \"__main__\":' (Dask starts each "
+            "worker by importing the script again)"
         ) from error
     raise error
 
 
 @contextmanager
+def _quiet_dask():
+    """Dask's own log records off while a study uses it (its reconnection attempts and lost-scheduler
+    errors print tracebacks): the study reports what happened in one line of its own."""
+    import logging
+
+    import distributed  # noqa: F401 - its loggers (each with its own level, from Dask's config) exist from here
+
+    names = ["distributed"] + [n for n in logging.root.manager.loggerDict if n.startswith("distributed.")]
+    previous = {name: logging.getLogger(name).level for name in names}
+    for name in names:
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+    yield  # not restored on an error: a client that lost its scheduler keeps trying, and logging, in its thread
+    for name, level in previous.items():
+        logging.getLogger(name).setLevel(level)
+
+
+@contextmanager
 def _client(execution: Execution, patience: float = PATIENCE):
     """A Dask client on a new local cluster (closed afterwards) or on the given scheduler."""
+    with _quiet_dask():
+        with _connected(execution, patience) as client:
+            yield client
+
+
+@contextmanager
+def _connected(execution: Execution, patience: float):
     from distributed import Client
 
     if execution.scheduler is not None:
