@@ -5,11 +5,7 @@ The separate cluster is ``dask scheduler`` + ``dask worker`` started here as sub
 every backend runs the same function on the same validated model.
 """
 
-import json
-import subprocess
-import sys
-import time
-from contextlib import contextmanager
+from dask_processes import dask_cluster
 
 import dpflutter
 from dpflutter.studies import execution
@@ -17,37 +13,11 @@ from dpflutter.studies import execution
 GRID = {"propellers[0].span_position": [0.15, 0.45, 0.75], "wing.torsional_stiffness": [1.6e5, 2.4e5]}
 
 
-@contextmanager
-def dask_cluster(tmp_path, env):
-    """Address of a loopback scheduler with one single-threaded worker process."""
-    info = tmp_path / "scheduler.json"
-    dask = [sys.executable, "-m", "dask"]
-    quiet = dict(env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    processes = [subprocess.Popen(dask + ["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                                          "--scheduler-file", str(info)], **quiet)]
-    try:
-        deadline = time.monotonic() + 60
-        while not info.exists() and time.monotonic() < deadline:
-            time.sleep(0.1)
-        processes.append(subprocess.Popen(dask + ["worker", "--scheduler-file", str(info), "--host", "127.0.0.1",
-                                                  "--nthreads", "1", "--nworkers", "1", "--no-dashboard"], **quiet))
-        yield json.loads(info.read_text())["address"]
-    finally:
-        for process in reversed(processes):
-            process.terminate()
-        for process in processes:
-            try:
-                process.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
-
-
 def test_serial_local_and_remote_are_identical(small_model, subprocess_env, tmp_path, monkeypatch):
     monkeypatch.setattr(execution, "DASK_STARTUP", 0.0)  # the study is small: use the workers all the same
     serial = dpflutter.sweep(small_model, GRID)
     local = dpflutter.sweep(small_model, GRID, workers=2)
-    with dask_cluster(tmp_path, subprocess_env) as address:
+    with dask_cluster(tmp_path, subprocess_env) as (address, _):
         assert address.startswith("tcp://127.0.0.1:")
         remote = dpflutter.sweep(small_model, GRID, scheduler=address, store=tmp_path / "remote.sqlite")
     assert serial.records == local.records == remote.records

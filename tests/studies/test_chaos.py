@@ -14,29 +14,19 @@ resume computes exactly the missing points).
 import json
 import os
 import signal
-import sqlite3
 import subprocess
 import sys
 import time
 import warnings
-from contextlib import contextmanager
 
 import psutil
-import pytest
+from dask_processes import dask_cluster, stored, wait_for
 
 from dpflutter.studies.store import load_store
 
 POSITION = "propellers[0].span_position"
 POINTS = 120  # of the small model (~40 ms each): enough for the Dask path (more than DASK_STARTUP serially)
 PATIENCE = "5"
-
-
-def stored(path) -> int:
-    try:
-        with sqlite3.connect(path) as db:
-            return db.execute("SELECT count(*) FROM points").fetchone()[0]
-    except sqlite3.Error:
-        return 0
 
 
 def study(small_file, store, *extra, env, values=f"0.05:0.95:{POINTS}"):
@@ -47,14 +37,6 @@ def study(small_file, store, *extra, env, values=f"0.05:0.95:{POINTS}"):
 
 def errors(stderr: bytes) -> list[str]:
     return [line for line in stderr.decode().splitlines() if not line.startswith("warning:")]
-
-
-def wait_for(condition, seconds: float, process=None) -> None:
-    deadline = time.monotonic() + seconds
-    while not condition():
-        assert time.monotonic() < deadline, "timed out waiting"
-        assert process is None or process.poll() is None, process.communicate()[1].decode()[-2000:]
-        time.sleep(0.05)
 
 
 def store_is_intact(store) -> int:
@@ -131,31 +113,9 @@ def test_workers_killed_over_and_over_end_the_study_in_one_line(small_file, tmp_
     store_is_intact_and_resumes(small_file, store, subprocess_env)
 
 
-@contextmanager
-def scheduler(tmp_path, env, workers: int = 1):
-    """A loopback ``dask scheduler`` (and ``workers`` single-threaded workers); yields (address, processes)."""
-    info = tmp_path / "scheduler.json"
-    dask = [sys.executable, "-m", "dask"]
-    quiet = dict(env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    processes = [subprocess.Popen(dask + ["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                                          "--scheduler-file", str(info)], **quiet)]
-    try:
-        wait_for(lambda: info.exists() and info.read_text().strip(), 60)
-        for _ in range(workers):
-            processes.append(subprocess.Popen(dask + ["worker", "--scheduler-file", str(info), "--host", "127.0.0.1",
-                                                      "--nthreads", "1", "--nworkers", "1", "--no-dashboard"], **quiet))
-        yield json.loads(info.read_text())["address"], processes
-    finally:
-        for process in reversed(processes):
-            if process.poll() is None:
-                process.kill()
-        for process in processes:
-            process.wait(timeout=20)
-
-
 def test_scheduler_killed_mid_study_is_one_line(small_file, tmp_path, subprocess_env):
     store = tmp_path / "study.sqlite"
-    with scheduler(tmp_path, subprocess_env) as (address, processes):
+    with dask_cluster(tmp_path, subprocess_env) as (address, processes):
         process = study(small_file, store, "--scheduler", address, env=subprocess_env)
         wait_for(lambda: stored(store) >= 10, 60, process)
         processes[0].kill()  # the scheduler
@@ -169,7 +129,7 @@ def test_scheduler_killed_mid_study_is_one_line(small_file, tmp_path, subprocess
 
 def test_scheduler_without_workers_is_one_line(small_file, tmp_path, subprocess_env):
     store = tmp_path / "study.sqlite"
-    with scheduler(tmp_path, subprocess_env, workers=0) as (address, _):
+    with dask_cluster(tmp_path, subprocess_env, workers=0) as (address, _):
         process = study(small_file, store, "--scheduler", address, env=subprocess_env)
         out, err = process.communicate(timeout=45)
     lines = errors(err)
@@ -181,7 +141,7 @@ def test_scheduler_without_workers_is_one_line(small_file, tmp_path, subprocess_
 def test_a_worker_death_with_no_allowed_failures_is_one_line(small_file, tmp_path, subprocess_env):
     store = tmp_path / "study.sqlite"
     env = dict(subprocess_env, DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="0")
-    with scheduler(tmp_path, env) as (address, processes):
+    with dask_cluster(tmp_path, env) as (address, processes):
         process = study(small_file, store, "--scheduler", address, env=subprocess_env)
         wait_for(lambda: stored(store) >= 10, 60, process)
         for worker in workers_of(processes[1].pid):

@@ -7,22 +7,14 @@ holds some points (polled, not timed: the test does not depend on the machine's 
 
 import os
 import signal
-import sqlite3
 import subprocess
 import sys
 import time
 
 import pytest
+from dask_processes import stored
 
 POINTS = 4000
-
-
-def stored(path) -> int:
-    try:
-        with sqlite3.connect(path) as db:
-            return db.execute("SELECT count(*) FROM points").fetchone()[0]
-    except sqlite3.Error:
-        return 0
 
 
 @pytest.mark.parametrize("workers", [None, 2])
