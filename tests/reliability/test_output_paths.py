@@ -135,3 +135,23 @@ def test_disk_full_on_the_command_line_is_one_line(tmp_path, monkeypatch):
     assert result.exit_code == 2, result.output
     assert result.stderr.splitlines()[-1] == f"error: {target}: cannot write (No space left on device); the old file is kept"
     assert target.read_bytes() == b"previous run\n"
+
+
+def test_json_to_a_full_disk_is_one_line(subprocess_env_root):
+    import subprocess
+    import sys
+
+    with open("/dev/full", "w") as full:  # atomic-ok: the device that refuses every write
+        run = subprocess.run([sys.executable, "-m", "dpflutter", "modes", EXAMPLE, "--json"], stdout=full,
+                             stderr=subprocess.PIPE, text=True, env=subprocess_env_root, timeout=120)
+    assert run.returncode == 2
+    assert run.stderr.splitlines() == ["error: --json: cannot write to stdout (No space left on device)"]
+
+
+@pytest.fixture
+def subprocess_env_root():
+    """This environment, with the source folder dpflutter was imported from first on PYTHONPATH."""
+    import dpflutter
+
+    source = str(Path(dpflutter.__file__).resolve().parents[1])
+    return dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in (source, os.environ.get("PYTHONPATH")) if p))

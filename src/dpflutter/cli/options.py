@@ -51,8 +51,19 @@ def load(path: str):
 
 
 def echo_json(data) -> None:
-    """Print ``data`` as JSON on stdout."""
-    click.echo(json.dumps(_finite(data), indent=2, allow_nan=False, default=float))
+    """Print ``data`` as JSON on stdout; stdout that cannot be written (a full disk) is one line."""
+    import os
+    import sys
+
+    from dpflutter.errors import OutputError
+
+    text = json.dumps(_finite(data), indent=2, allow_nan=False, default=float)
+    try:
+        click.echo(text)
+        sys.stdout.flush()
+    except OSError as exc:
+        sys.stdout = open(os.devnull, "w")  # atomic-ok: nothing more goes to the broken stdout, not even at exit
+        raise OutputError(f"--json: cannot write to stdout ({exc.strerror or exc})") from None
 
 
 def _finite(data):
