@@ -239,16 +239,24 @@ def _run_batches(client, batches: list[list[tuple[str, tuple[Model, str]]]], fin
     try:
         while pending:
             done = [future for future in pending if future.done()]
-            for future in done:
+            failed = []
+            for future in done:  # every finished batch is stored before a failed one stops the study
                 pending.discard(future)
-                for (key, _), result in zip(batch_of[future.key], _result(future)):
+                try:
+                    results = _result(future)
+                except ClusterError as exc:
+                    failed.append(exc)
+                    continue
+                for (key, _), result in zip(batch_of[future.key], results):
                     finish(key, result)
+            if failed:
+                raise failed[0]
             now = time.monotonic()
             if done:
                 progress = now
             if client.status != "running":
                 raise ClusterError(f"lost the Dask scheduler {_address(client)} (client {client.status})")
-            if client.scheduler_info().get("workers"):
+            if _workers(client):
                 workers_seen = now
             elif now - workers_seen > patience:
                 raise ClusterError(f"no Dask worker connected for {patience:.0f} s (they died or never started)")
@@ -263,6 +271,13 @@ def _run_batches(client, batches: list[list[tuple[str, tuple[Model, str]]]], fin
             except Exception:  # noqa: BLE001 - a scheduler going away while we leave: nothing left to cancel
                 pass
         raise
+
+
+def _workers(client) -> int:
+    """Workers connected, from the client's cached view of the scheduler (refreshed by the client
+    every few seconds): no round trip, so a lost scheduler cannot block the wait."""
+    identity = getattr(client, "_scheduler_identity", None) or {}
+    return int(identity.get("n_workers", len(identity.get("workers") or {})))
 
 
 def _result(future) -> list[dict]:
