@@ -92,10 +92,11 @@ def _lock(path: Path):
         import fcntl
 
         fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except ImportError:  # Windows: a lock on the first byte, beyond the end of an empty file
+    except ImportError:  # Windows: a byte far beyond any data and SQLite's own lock bytes (at 1 GiB)
         import msvcrt
 
         try:
+            handle.seek(1 << 40)
             msvcrt.locking(handle.fileno(), msvcrt.LK_NBLCK, 1)
         except OSError:
             handle.close()
