@@ -112,8 +112,11 @@ def _not_a_store(path: Path) -> str | None:
 
     Read only: the header bytes, then the tables through a read-only connection.
     """
-    with open(path, "rb") as handle:
-        head = handle.read(len(SQLITE_MAGIC))
+    try:
+        with open(path, "rb") as handle:
+            head = handle.read(len(SQLITE_MAGIC))
+    except OSError as exc:
+        return f"cannot be read ({exc.strerror or exc})"
     if not head:
         return None
     if head != SQLITE_MAGIC:
