@@ -3,7 +3,7 @@
 Everything runs on 127.0.0.1: a local cluster (``--workers``) or a ``dask scheduler`` and ``dask
 worker`` started here. Failures are injected by killing real processes (SIGKILL) and by Ctrl-C
 (SIGINT to the process group, as a terminal sends it). Each test is bounded in time: a hang fails
-it by the subprocess timeout. ``--patience`` is short (5 s) so that a dead cluster is declared
+it by the subprocess timeout. ``--patience`` is short (10 s) so that a dead cluster is declared
 quickly; the default (60 s) only changes how long that takes.
 
 Truth: the contract of studies/execution.py (exit code 2 and one ``error:`` line naming the
@@ -26,7 +26,7 @@ from dpflutter.studies.store import load_store
 
 POSITION = "propellers[0].span_position"
 POINTS = 120  # of the small model (~40 ms each): enough for the Dask path (more than DASK_STARTUP serially)
-PATIENCE = "5"
+PATIENCE = "10"  # s: short, yet longer than a loaded machine takes to import dpflutter in a new worker
 
 
 def study(small_file, store, *extra, env, values=f"0.05:0.95:{POINTS}"):
@@ -107,7 +107,8 @@ def test_workers_killed_over_and_over_end_the_study_in_one_line(small_file, tmp_
     assert process.returncode == 2, err.decode()[-3000:]
     assert len(lines) == 1 and lines[0].startswith("error: "), lines
     assert "Traceback" not in err.decode()
-    assert ("KilledWorker" in lines[0] or "no Dask worker connected" in lines[0] or "no task finished" in lines[0])
+    causes = ("KilledWorker", "no Dask worker connected", "no task finished", "could not be fetched")
+    assert any(cause in lines[0] for cause in causes), lines[0]
     assert f"of {POINTS} points are in the store {store}; run again with it" in lines[0]
     assert kills >= 2
     store_is_intact_and_resumes(small_file, store, subprocess_env)
@@ -134,7 +135,7 @@ def test_scheduler_without_workers_is_one_line(small_file, tmp_path, subprocess_
         out, err = process.communicate(timeout=45)
     lines = errors(err)
     assert process.returncode == 2, err.decode()[-3000:]
-    assert lines == [f"error: scheduler {address}: no worker joined within 5 s; 1 of {POINTS} points are in the store "
+    assert lines == [f"error: scheduler {address}: no worker joined within 10 s; 1 of {POINTS} points are in the store "
                      f"{store}; run again with it to compute the rest"]
 
 

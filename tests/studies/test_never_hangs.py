@@ -25,7 +25,7 @@ class Future:
     def cancelled(self):
         return self._cancelled
 
-    def result(self):
+    def result(self, timeout=None):
         return self._results
 
     class _state:

@@ -243,7 +243,7 @@ def _run_batches(client, batches: list[list[tuple[str, tuple[Model, str]]]], fin
             for future in done:  # every finished batch is stored before a failed one stops the study
                 pending.discard(future)
                 try:
-                    results = _result(future)
+                    results = _result(future, patience)
                 except ClusterError as exc:
                     failed.append(exc)
                     continue
@@ -280,14 +280,21 @@ def _workers(client) -> int:
     return int(identity.get("n_workers", len(identity.get("workers") or {})))
 
 
-def _result(future) -> list[dict]:
-    """The results of a finished batch; a cancelled or killed one as ClusterError, a bug as itself."""
+def _result(future, patience: float = PATIENCE) -> list[dict]:
+    """The results of a finished batch; a cancelled or killed one as ClusterError, a bug as itself.
+
+    Fetching them is bounded by ``patience``: they live on the worker that computed them, and when
+    that worker has died Dask computes them again, which on a failing cluster may never end.
+    """
     from distributed import KilledWorker
 
     if future.cancelled():
         raise ClusterError(f"lost the Dask scheduler: its tasks were cancelled ({_reason(future)})")
     try:
-        return future.result()
+        return future.result(timeout=patience)
+    except TIMEOUTS:
+        raise ClusterError(f"the results of a finished batch could not be fetched within {patience:.0f} s "
+                           "(the worker holding them died, and Dask could not compute them again)") from None
     except KilledWorker as exc:
         tries = exc.args[2] + 1 if len(exc.args) > 2 and isinstance(exc.args[2], int) else "several"
         raise ClusterError(
@@ -390,13 +397,15 @@ def _start_local(execution: Execution, patience: float):
 
 @contextmanager
 def _quiet_dask():
-    """Dask's own log records off while a study uses it (its reconnection attempts and lost-scheduler
-    errors print tracebacks): the study reports what happened in one line of its own."""
+    """Dask's own log records (and asyncio's, for Dask's tasks) off while a study uses it: its
+    reconnection attempts and lost-scheduler errors print tracebacks; the study reports what
+    happened in one line of its own."""
     import logging
 
     import distributed  # noqa: F401 - its loggers (each with its own level, from Dask's config) exist from here
 
-    names = ["distributed"] + [n for n in logging.root.manager.loggerDict if n.startswith("distributed.")]
+    # asyncio: a fetch abandoned at its time-out leaves a Dask task whose error nobody retrieves
+    names = ["asyncio", "distributed"] + [n for n in logging.root.manager.loggerDict if n.startswith("distributed.")]
     previous = {name: logging.getLogger(name).level for name in names}
     for name in names:
         logging.getLogger(name).setLevel(logging.CRITICAL)
