@@ -15,15 +15,16 @@ from dpflutter.model.resources import memory_estimate
 
 #: (elements, speed_points, reduced_modes, measured peak in bytes)
 MEASURED = [
-    (5, 146, "auto", 0.014e9),      # the bundled example
-    (30, 146, "auto", 0.103e9),
-    (60, 146, "auto", 0.237e9),
-    (5, 2000, "full", 0.191e9),
-    (30, 146, "full", 0.447e9),
-    (30, 2000, "auto", 0.748e9),
-    (5, 10000, "auto", 0.393e9),
-    (1, 100000, "auto", 0.876e9),   # the largest grid the schema allows
-    (5, 100000, "auto", 3.845e9),   # the same with the example's 5 elements
+    (5, 146, "auto", 0.015e9),      # the bundled example
+    (30, 146, "auto", 0.113e9),
+    (60, 146, "auto", 0.277e9),
+    (5, 2000, "full", 0.241e9),
+    (30, 146, "full", 0.562e9),
+    (30, 2000, "auto", 0.870e9),
+    (5, 10000, "auto", 0.470e9),
+    (1, 20000, "full", 0.216e9),
+    (1, 100000, "auto", 1.054e9),   # the largest grid the schema allows
+    (5, 100000, "auto", 3.845e9),   # the same with the example's 5 elements (before the certified onset search)
 ]
 
 
@@ -38,8 +39,8 @@ def test_estimate_within_1_5x_of_the_measured_peak(elements, points, reduced, pe
 
 
 def test_the_largest_grids_are_refused_where_they_do_not_fit(monkeypatch):
-    """60 elements x 100,000 speeds: the measured cost at 60 elements (0.237 GB over 248 tracked
-    speeds, 0.96 MB a speed) makes about 96 GB; the estimate, 114 GB, is refused on a 24 GB machine."""
+    """60 elements x 100,000 speeds: the measured cost at 60 elements (0.277 GB over 248 tracked
+    speeds, 1.1 MB a speed) makes about 112 GB; the estimate, 114 GB, is refused on a 24 GB machine."""
     from dpflutter.errors import ModelError
     from dpflutter.model import resources
 
@@ -47,7 +48,7 @@ def test_the_largest_grids_are_refused_where_they_do_not_fit(monkeypatch):
     data["wing"]["elements"] = 60
     data["flight"]["speed_points"] = 100000
     need = memory_estimate(model_from_data(data, check_memory=False))
-    measured_per_speed = 0.237e9 / (146 + 101 + 1)
+    measured_per_speed = 0.277e9 / (146 + 101 + 1)
     assert 1 / 1.5 < need / (measured_per_speed * (100000 + 101 + 1)) < 1.5
     monkeypatch.setattr(resources, "available_memory", lambda: 24 * resources.GIB)
     with pytest.raises(ModelError, match=r"too large for this machine: .* \(limit 12\.0 GiB\)"):
