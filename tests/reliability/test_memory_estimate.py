@@ -24,7 +24,7 @@ MEASURED = [
     (5, 10000, "auto", 0.470e9),
     (1, 20000, "full", 0.216e9),
     (1, 100000, "auto", 1.054e9),   # the largest grid the schema allows
-    (5, 100000, "auto", 3.845e9),   # the same with the example's 5 elements (before the certified onset search)
+    (5, 100000, "auto", 4.593e9),   # the same with the example's 5 elements
 ]
 
 
