@@ -9,7 +9,8 @@ from __future__ import annotations
 import click
 
 from dpflutter.cli.options import (
-    echo_json, echo_study_footer, execution_options, load, model_argument, netcdf_option, width, write_netcdf, wrote,
+    echo_json, echo_study_footer, execution_options, load, model_argument, netcdf_option, output_option, width,
+    write_netcdf, wrote,
 )
 from dpflutter.studies.sweep import parse_values
 
@@ -31,8 +32,7 @@ NOT_CLEARED = 1
               help="Also require every tracked mode's g <= -G up to V_D.")
 @click.option("--altitudes", "altitudes_text", default=None, metavar="START:STOP:COUNT|H1,H2,...",
               help="ISA altitudes (m) of the envelope, e.g. 0:3000:4; each is a set of cases besides the model's own.")
-@click.option("--report", "report_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-              help="Write the self-contained HTML report to FILE.")
+@output_option("--report", "report_file", "Write the self-contained HTML report to FILE.")
 @click.option("--document", default=None, metavar="NUMBER",
               help="Document number of the report (default: DPF- and the first 8 hex digits of the model file's SHA-256).")
 @click.option("--revision", default="A", show_default=True, help="Revision of the report.")
@@ -40,7 +40,7 @@ NOT_CLEARED = 1
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
 @execution_options
 def command(model_file, dive_speed, speed_measure, factor, failure_factor, damping_margin, altitudes_text, report_file,
-            document, revision, netcdf_file, as_json, workers, scheduler, store, quiet) -> None:
+            document, revision, netcdf_file, as_json, workers, scheduler, store, patience, quiet) -> None:
     """Clear the model for flutter, whirl flutter and divergence up to FACTOR x V_D, case by case."""
     from dpflutter.clearance.run import flutter_clearance
 
@@ -48,7 +48,7 @@ def command(model_file, dive_speed, speed_measure, factor, failure_factor, dampi
     altitudes = None if altitudes_text is None else [float(h) for h in parse_values(altitudes_text)]
     result = flutter_clearance(model, dive_speed, measure=speed_measure, factor=factor, failure_factor=failure_factor,
                        damping_margin=damping_margin, altitudes=altitudes, workers=workers, scheduler=scheduler,
-                       store=store, progress=not quiet)
+                       store=store, progress=not quiet, patience=patience)
     echo_study_footer(result, store)
     if netcdf_file:
         write_netcdf(result, netcdf_file)

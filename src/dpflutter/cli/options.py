@@ -9,6 +9,7 @@ import textwrap
 
 import click
 
+from dpflutter.io.outputs import check_output
 from dpflutter.io.tables import wrap_terms
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES
@@ -22,14 +23,22 @@ case_option = click.option(
     help="coupled: wing and propellers; wing-only: clean wing; propellers-only: rigid wing.",
 )
 json_option = click.option("--json", "as_json", is_flag=True, help="Print a JSON object instead of a table.")
-plot_option = click.option(
-    "--plot", "plot_dir", type=click.Path(file_okay=False, path_type=str), default=None, help="Write PNG plots into DIR."
-)
 
-netcdf_option = click.option(
-    "--netcdf", "netcdf_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-    help="Write the results as a netCDF file (an xarray Dataset; complex values as _real/_imag).",
-)
+
+def output_option(option: str, name: str, help: str, folder: bool = False, metavar: str = "FILE"):
+    """An output file (or ``folder``) option, checked while the command line is read, before any work:
+    a path that cannot be written is one line and exit code 2 (:func:`dpflutter.io.outputs.check_output`)."""
+
+    def check(ctx, param, value):
+        check_output(option, value, folder)
+        return value
+
+    return click.option(option, name, type=str, default=None, metavar=metavar, callback=check, help=help)
+
+
+plot_option = output_option("--plot", "plot_dir", "Write PNG plots into DIR.", folder=True, metavar="DIR")
+netcdf_option = output_option(
+    "--netcdf", "netcdf_file", "Write the results as a netCDF file (an xarray Dataset; complex values as _real/_imag).")
 
 
 def write_netcdf(result, path: str) -> None:
@@ -45,8 +54,19 @@ def load(path: str):
 
 
 def echo_json(data) -> None:
-    """Print ``data`` as JSON on stdout."""
-    click.echo(json.dumps(_finite(data), indent=2, allow_nan=False, default=float))
+    """Print ``data`` as JSON on stdout; stdout that cannot be written (a full disk) is one line."""
+    import os
+    import sys
+
+    from dpflutter.errors import OutputError
+
+    text = json.dumps(_finite(data), indent=2, allow_nan=False, default=float)
+    try:
+        click.echo(text)
+        sys.stdout.flush()
+    except OSError as exc:
+        sys.stdout = open(os.devnull, "w")  # atomic-ok: nothing more goes to the broken stdout, not even at exit
+        raise OutputError(f"--json: cannot write to stdout ({exc.strerror or exc})") from None
 
 
 def _finite(data):
@@ -61,14 +81,15 @@ def _finite(data):
 
 
 def execution_options(command):
-    """``--workers``, ``--scheduler``, ``--store`` and ``--no-progress`` of the design studies."""
+    """``--workers``, ``--scheduler``, ``--store``, ``--patience`` and ``--no-progress`` of the design studies."""
     options = (
         click.option("--workers", type=click.IntRange(1, 4096), default=None,
                      help="Run on a local Dask cluster of N worker processes (default: serially)."),
         click.option("--scheduler", default=None, metavar="ADDRESS",
                      help="Run on an existing Dask scheduler, e.g. tcp://127.0.0.1:8786."),
-        click.option("--store", type=click.Path(dir_okay=False, path_type=str), default=None,
-                     help="SQLite file keeping each finished point; rerun with it to resume."),
+        output_option("--store", "store", "SQLite file keeping each finished point; rerun with it to resume."),
+        click.option("--patience", type=click.FloatRange(0.1, 1e5), default=None, metavar="SECONDS",
+                     help="On Dask: stop when no worker is connected or no task finishes for this long (default 60)."),
         click.option("--no-progress", "quiet", is_flag=True, help="No progress bar on stderr."),
     )
     for option in reversed(options):

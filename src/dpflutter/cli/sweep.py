@@ -7,7 +7,7 @@ import click
 from dpflutter.cli.options import (
     wrote,
     case_option, echo_json, echo_study_footer, execution_options, json_option, load, model_argument, netcdf_option,
-    plot_option, width, write_netcdf,
+    output_option, plot_option, width, write_netcdf,
 )
 from dpflutter.errors import StudyError
 from dpflutter.io.tables import study_csv, study_text
@@ -22,21 +22,21 @@ from dpflutter.studies.sweep import parse_values, sweep
               help="Values of the matching --param (inclusive linspace or a comma list), in its SI unit.")
 @case_option
 @json_option
-@click.option("--csv", "csv_file", type=click.Path(dir_okay=False, path_type=str), default=None,
-              help="Write one row per point to FILE.")
+@output_option("--csv", "csv_file", "Write one row per point to FILE.")
 @netcdf_option
 @plot_option
 @execution_options
 def command(model_file, params, values, case, as_json, csv_file, netcdf_file, plot_dir, workers, scheduler, store,
-            quiet) -> None:
+            patience, quiet) -> None:
     """Critical, flutter and divergence speeds over a grid of values of model fields."""
     if len(params) != len(values):
         raise StudyError(f"give one --values per --param (got {len(params)} --param and {len(values)} --values)")
     if len(set(params)) != len(params):
         raise StudyError(f"--param given twice with the same path: {', '.join(params)}")
-    grid = {path: parse_values(text) for path, text in zip(params, values)}
     model = load(model_file)
-    result = sweep(model, grid, case, workers=workers, scheduler=scheduler, store=store, progress=not quiet)
+    grid = {path: parse_values(text, model) for path, text in zip(params, values)}
+    result = sweep(model, grid, case, workers=workers, scheduler=scheduler, store=store, progress=not quiet,
+                   patience=patience)
     echo_study_footer(result, store)
     frame = result.to_dataframe()
     if csv_file:
