@@ -53,7 +53,7 @@ def test_identical_propellers_diverging_in_pairs():
 def test_a_graze_before_the_onset_on_the_widened_range():
     # a hump from 29.48 to 29.85 m/s (peak g 9e-4) comes before the onset at 30.157 m/s
     model = with_changes(DATA / "fast_search" / "graze_before_onset.yaml", flight__speed_range=[0.0, 150.0])
-    truth = lowest_onset(Problem(model, "coupled", None), 31.0, 0.05)
+    truth = lowest_onset(Problem(model, "coupled", None), 31.0, 0.25)  # the hump is 0.37 m/s wide
     assert truth < 29.6
     for answer in (critical_speeds(model)["critical_speed"], analyze(model).critical_speed):
         assert answer <= truth + model.analysis.speed_tolerance
