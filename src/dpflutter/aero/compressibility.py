@@ -30,6 +30,11 @@ import numpy as np
 MODIFIED_STRIP_NODES = 6
 
 
+#: Lagrange nodes of the doublet lattice's interpolation in beta: each costs one set of lattice
+#: tables (docs/validation.md: Mach interpolation of the doublet lattice).
+LATTICE_NODES = 3
+
+
 def beta(mach: np.ndarray | float) -> np.ndarray:
     """Prandtl-Glauert factor sqrt(1 - M^2); M must be below 1."""
     return np.sqrt(1.0 - np.asarray(mach, dtype=float) ** 2)

@@ -15,7 +15,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from dpflutter.aero.compressibility import MODIFIED_STRIP_NODES, PrandtlGlauert, beta_nodes, node_mach
+from dpflutter.aero.compressibility import LATTICE_NODES, MODIFIED_STRIP_NODES, PrandtlGlauert, beta_nodes, node_mach
+from dpflutter.aero.doublet_lattice import WingLattice
+from dpflutter.aero.lattice_tables import LAGS, lattice_fit, lattice_tables, reference_semichord
 from dpflutter.aero.lifting_surface import Planform, steady_loading
 from dpflutter.aero.wagner import StripGeometry, strip_aerodynamics
 from dpflutter.coupling.propeller import add_hub_loads, add_propeller_structure, kinematics
@@ -92,7 +94,7 @@ def compressibility_nodes(model: Model) -> tuple[float, tuple[float, ...]] | Non
     if flight.compressibility == "incompressible":
         return None
     a = flight.sound_speed
-    count = MODIFIED_STRIP_NODES if model.wing.aerodynamic_model == "modified-strip" else 1
+    count = {"modified-strip": MODIFIED_STRIP_NODES, "doublet-lattice": LATTICE_NODES}.get(model.wing.aerodynamic_model, 1)
     return a, beta_nodes(flight.speed_range[1] / a, count)
 
 
@@ -104,7 +106,10 @@ def add_wing_aerodynamics(
 
     compressibility: (speed of sound m/s, beta nodes) for Prandtl-Glauert, None for
     incompressible flow. Returns the apparent (added) air mass matrix it put into ``system.mass``.
+    The doublet lattice's terms: :func:`add_lattice_aerodynamics`.
     """
+    if structure.wing.aerodynamic_model == "doublet-lattice":
+        return add_lattice_aerodynamics(system, structure, density, compressibility)
     a, nodes = compressibility if compressibility is not None else (None, (1.0,))
     layouts = [wing_strips(structure, node_mach(b)) for b in nodes]
     parts = [strip_aerodynamics(layout.geometry, density) for layout in layouts]
@@ -154,6 +159,61 @@ def add_wing_aerodynamics(
     return air_mass
 
 
+def wing_lattice(structure: WingStructure) -> WingLattice:
+    """The wing's doublet lattice: its planform, ``wing.lattice`` panels on every node's finite volume."""
+    wing = structure.wing
+    bounds = tuple((float(lo), float(hi)) for lo, hi in structure.mesh.volume_bounds)
+    return WingLattice(wing_planform(wing), bounds, wing.lattice.spanwise, wing.lattice.chordwise)
+
+
+def lattice_lag_count(structure: WingStructure) -> int:
+    """Lag states of the doublet lattice: LAGS per free nodal (uz, ry)."""
+    return LAGS * 2 * (structure.mesh.n_nodes - 1)
+
+
+def add_lattice_aerodynamics(
+    system: SecondOrderSystem, structure: WingStructure, density: float,
+    compressibility: tuple[float, tuple[float, ...]] | None = None,
+) -> np.ndarray:
+    """Add the doublet lattice's terms (docs/theory.md sec. 3.3): with u = S q the free nodes'
+    (uz, ry), the force q_dyn Q(p) u of Roger's fit (:mod:`dpflutter.aero.rational`), p = s b / U:
+
+        M += -rho/2 b^2 A2,  C += -rho/2 b A1 U,  K += -rho/2 A0 U^2,  B = rho/2 A_(2+l) U^2,
+        z_l' = S q' - gamma_l (U / b) z_l            (LAGS lag vectors z_l of u's size)
+
+    compressibility: (speed of sound m/s, beta nodes): A0, A1 and A_(2+l) are interpolated in
+    beta between fits at the nodes' Mach numbers (Lagrange, :class:`PrandtlGlauert` without the
+    1 / beta factor); the apparent mass A2 and the poles are those of the first node (Mach 0).
+    Returns the added air mass matrix it put into ``system.mass``.
+    """
+    lattice = wing_lattice(structure)
+    a, nodes = compressibility if compressibility is not None else (None, (1.0,))
+    fits = [lattice_fit(lattice, node_mach(b)) for b in nodes]
+    b = reference_semichord(lattice.planform)
+    n, free = system.n, structure.mesh.n_nodes - 1
+    select = np.zeros((2 * free, n))  # u = S q: (uz, ry) of nodes 1.. (free DOFs start at node 1)
+    base = DOFS_PER_NODE * np.arange(free)
+    select[0::2][np.arange(free), base + UZ] = 1.0
+    select[1::2][np.arange(free), base + RY] = 1.0
+
+    def on_q(matrix: np.ndarray) -> np.ndarray:  # S^T A S of a fit matrix on all nodes (root dropped)
+        return select.T @ matrix[2:, 2:] @ select
+
+    half = 0.5 * density
+    poles = np.asarray(fits[0].poles)
+    air_mass = -half * b**2 * on_q(fits[0].matrices[2])
+    system.mass += air_mass
+    system.add(Power(1), lag_decay=-np.diag(np.repeat(poles / b, 2 * free)))
+    system.add(Power(0), lag_from_rate=np.vstack([select] * poles.size))
+    for k, fit in enumerate(fits):
+        def coefficient(power: int):
+            return Power(power) if a is None else PrandtlGlauert(power, a, nodes, k, circulatory=False)
+        lags = np.hstack([select.T @ lag[2:, 2:] for lag in fit.matrices[3:]])
+        system.add(coefficient(2), stiffness=-half * on_q(fit.matrices[0]), lag_coupling=half * lags)
+        system.add(coefficient(1), damping=-half * b * on_q(fit.matrices[1]))
+    return air_mass
+
+
 @lru_cache(maxsize=8)
 def wing_structure(wing: Wing) -> WingStructure:
     """The wing's structure, cached: the system in air and in vacuo (and a study's configurations
@@ -198,7 +258,8 @@ def clear_caches() -> None:
     """Empty the caches of the assembly: wing structures, their damping, propeller pivots and parts,
     the planforms' lattice solutions, assembled beam stiffnesses (a benchmark's "new design"; the
     constraint bases, which depend on the geometry alone, are kept)."""
-    for cache in (wing_structure, wing_damping, pivot_attachment, propeller_part, propeller_parts, steady_loading):
+    for cache in (wing_structure, wing_damping, pivot_attachment, propeller_part, propeller_parts, steady_loading,
+                  lattice_tables, lattice_fit):
         cache.cache_clear()
     clear_stiffness_cache()
 
@@ -247,7 +308,8 @@ def build_system(
     rho = air_density(model) if density is None else density
     n_wing = structure.size if flexible else 0
     n = len(labels)
-    n_lag = 2 * (structure.mesh.n_nodes - 1) if flexible else 0
+    n_lag = (lattice_lag_count(structure) if model.wing.aerodynamic_model == "doublet-lattice"
+             else 2 * (structure.mesh.n_nodes - 1)) if flexible else 0
     system = SecondOrderSystem(np.zeros((n, n)), n_lag, labels)
     if flexible:
         system.mass[:n_wing, :n_wing] = structure.mass

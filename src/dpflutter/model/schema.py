@@ -340,6 +340,16 @@ SixBySix = tuple[
 ]
 
 
+class Lattice(Strict):
+    """Panels of the doublet lattice (``aerodynamic_model: doublet-lattice``, docs/theory.md sec. 3.3)."""
+
+    spanwise: Whole = Field(
+        2, ge=1, le=50,
+        description="count; panels of equal width across each beam node's finite volume (the strip of strip theory).",
+    )
+    chordwise: Whole = Field(8, ge=1, le=50, description="count; panels of equal chord fraction from leading to trailing edge.")
+
+
 class Wing(Strict):
     """Straight (unswept) cantilever wing, clamped at the root; beam reference line on the elastic axis."""
 
@@ -389,12 +399,15 @@ class Wing(Strict):
         "(theory.md, sec. 2). 0: undamped.",
     )
     lift_curve_slope: Real = Field(2.0 * math.pi, gt=0.0, le=20.0, description="1/rad; section lift-curve slope.")
-    aerodynamic_model: Literal["strip", "modified-strip"] = Field(
+    aerodynamic_model: Literal["strip", "modified-strip", "doublet-lattice"] = Field(
         "strip",
         description="-; 'strip': 2-D sections (the paper's model). 'modified-strip': Yates' modified strip analysis, "
         "section lift slope and aerodynamic centre corrected strip by strip with a steady vortex-lattice solution "
-        "of the planform (docs/theory.md sec. 3.1).",
+        "of the planform (docs/theory.md sec. 3.1). 'doublet-lattice': 3-D unsteady lifting surface (PanelAero's "
+        "doublet-lattice method, Roger's rational approximation; docs/theory.md sec. 3.3); lift_curve_slope and "
+        "aerodynamic_center are not used.",
     )
+    lattice: Lattice = Field(default_factory=Lattice, description="-; panels of the doublet lattice (only with 'doublet-lattice').")
     point_masses: Annotated[tuple[PointMass, ...], BeforeValidator(_no_empty_list)] = Field(
         (), description="-; list of concentrated masses."
     )
