@@ -7,8 +7,9 @@ p = s b / U (b a reference semi-chord, m; p = i k on harmonic motion, k = omega 
     Q(p) ~ A0 + A1 p + A2 p^2 + sum_l A_(2+l) p / (p + gamma_l)
 
 A0 = Q(0) exactly, so the steady limit is the lattice's; A1, A2 and the lag matrices are the
-least-squares fit (real and imaginary parts, every entry with the same weights) to the sampled
-Q(i k_n), k_n > 0, for fixed lag poles gamma_l (reduced, > 0). The poles are chosen, not fitted:
+least-squares fit (real and imaginary parts, every entry with the same weights; each sample
+weighed by 1 / ||Q(i k_n)||) to the sampled Q(i k_n), k_n > 0, for fixed lag poles gamma_l
+(reduced, > 0), with A2 symmetric (:func:`roger_fit`). The poles are chosen, not fitted:
 :func:`lag_poles` spreads them over the sampled range, so that they depend on the sampling alone
 (a design change changes the matrices smoothly, which the field sensitivities need).
 """
@@ -23,7 +24,7 @@ import numpy as np
 @dataclass(frozen=True)
 class RationalFit:
     """poles: gamma_l (reduced); matrices: (3 + lags, m, m) real, A0, A1, A2, A_(2+l);
-    error: largest ||fit - Q||_F over the samples, relative to the largest ||Q(i k)||_F."""
+    error: largest ||fit - Q(i k)||_F / ||Q(i k)||_F over the samples."""
 
     poles: tuple[float, ...]
     matrices: np.ndarray
@@ -47,18 +48,29 @@ def lag_poles(k_max: float, count: int) -> tuple[float, ...]:
 
 
 def roger_fit(k: np.ndarray, q: np.ndarray, poles: tuple[float, ...]) -> RationalFit:
-    """Fit Q sampled at reduced frequencies k (n,), k[0] = 0, q (n, m, m), with lag poles ``poles``."""
+    """Fit Q sampled at reduced frequencies k (n,), k[0] = 0, q (n, m, m), with lag poles ``poles``.
+
+    Every sample weighs by 1 / ||Q(i k)||_F (the relative error counts, not the growth of Q with
+    k). A2 is kept symmetric, as the apparent mass of potential flow is (its kinetic energy is a
+    quadratic form of the motion): the symmetric part of Q is fitted with A1, A2 and the lags,
+    the skew part with A1 and the lags alone. Without it the fitted mass is skew by 18 % on the
+    P2006T and makes a conservative system grow at zero airspeed.
+    """
     k = np.asarray(k, dtype=float)
     if k[0] != 0.0 or np.any(np.diff(k) <= 0.0):
         raise ValueError("the reduced frequencies must rise from 0")
     steady = q[0].real
-    basis = _basis(k[1:], poles)[:, 1:]  # A0 is fixed
-    design = np.concatenate([basis.real, basis.imag])  # (2 (n - 1), 2 + lags)
-    rest = (q[1:] - steady[None]).reshape(k.size - 1, -1)
-    target = np.concatenate([rest.real, rest.imag])
-    coefficients = np.linalg.lstsq(design, target, rcond=None)[0]
-    matrices = np.concatenate([steady[None], coefficients.reshape(-1, *steady.shape)])
-    fit = RationalFit(tuple(poles), matrices, 0.0)
-    scale = np.max(np.linalg.norm(q, axis=(1, 2)))
-    error = float(np.max(np.linalg.norm(fit.at(k) - q, axis=(1, 2))) / scale)
+    weight = 1.0 / np.linalg.norm(q[1:], axis=(1, 2))
+    basis = _basis(k[1:], poles)[:, 1:] * weight[:, None]  # A0 is fixed
+    rest = (q[1:] - steady[None]) * weight[:, None, None]
+    size = rest.shape[1:]
+    coefficients = np.zeros((basis.shape[1],) + size)
+    for part, sign, columns in ((0.5, 1.0, slice(None)), (0.5, -1.0, np.r_[0, 2 : basis.shape[1]])):
+        target = (part * (rest + sign * np.swapaxes(rest, 1, 2))).reshape(k.size - 1, -1)
+        design = np.concatenate([basis[:, columns].real, basis[:, columns].imag])
+        solved = np.linalg.lstsq(design, np.concatenate([target.real, target.imag]), rcond=None)[0]
+        coefficients[columns] += solved.reshape(-1, *size)
+    matrices = np.concatenate([steady[None], coefficients])
+    fitted = np.einsum("nt,tij->nij", _basis(k[1:], poles), matrices)
+    error = float(np.max(np.linalg.norm(fitted - q[1:], axis=(1, 2)) * weight))
     return RationalFit(tuple(poles), matrices, error)

@@ -1,0 +1,125 @@
+"""The doublet lattice on the beam's finite volumes against PanelAero's own paths and Theodorsen."""
+
+import numpy as np
+import pytest
+from scipy.special import hankel2
+
+from dpflutter.aero.doublet_lattice import WingLattice, _panelaero
+from dpflutter.aero.lifting_surface import Planform
+
+
+def lattice(semi_span=3.0, chord=(1.0, 0.6), elastic_axis=0.4, volumes=4, spanwise=2, chordwise=4) -> WingLattice:
+    """A small tapered wing, its elastic axis on x = 0, ``volumes`` equal finite volumes."""
+    planform = Planform((0.0, semi_span), tuple(-elastic_axis * c for c in chord), chord)
+    edges = np.linspace(0.0, semi_span, volumes + 1)
+    return WingLattice(planform, tuple(zip(edges[:-1], edges[1:])), spanwise, chordwise)
+
+
+def right_half_grid(wing: WingLattice) -> dict:
+    """The right half of the grid alone, for PanelAero's own symmetry (its mirror image)."""
+    grid = {name: value[wing.size:].copy() for name, value in wing.aerogrid.items() if name != "n"}
+    grid["n"] = wing.size
+    return grid
+
+
+def uniform_twist(wing: WingLattice) -> np.ndarray:
+    u = np.zeros(2 * wing.nodes)
+    u[1::2] = 1.0
+    return u
+
+
+def test_steady_lift_equals_panelaero_vlm_and_dlm_at_small_frequency():
+    """Truth: PanelAero's VLM.calc_Qjj with its own xz-symmetry (mirror grid) and its DLM at
+    k -> 0, on the right half. The lift of a uniform unit twist through the splines is sum(A cp):
+    equal to rounding (1e-12) for the VLM; the DLM at k = 1e-7 1/m differs from it by O(k) (its
+    oscillatory increment vanishes linearly), so 1e-6 holds with margin."""
+    wing = lattice()
+    vlm, dlm = _panelaero()
+    q = wing.generalised_forces(0.0, np.array([0.0, 1e-7]))
+    lift_steady, lift_small = ((q[i] @ uniform_twist(wing))[0::2].sum() for i in (0, 1))
+    with np.errstate(all="ignore"):
+        qjj, _ = vlm.calc_Qjj(right_half_grid(wing), 0.0, xz_symmetry=True)
+        qjj_dlm = dlm.calc_Qjjs(right_half_grid(wing), [0.0], [1e-7], xz_symmetry=True)[0, 0]
+    area = right_half_grid(wing)["A"]
+    reference = area @ qjj @ np.ones(wing.size)
+    assert lift_steady.real == pytest.approx(reference, rel=1e-12)
+    assert abs(lift_small - area @ qjj_dlm @ np.ones(wing.size)) <= 1e-6 * abs(reference)
+    assert abs(lift_small - lift_steady) <= 1e-6 * abs(reference)
+    # and it is a lifting surface: below 2 pi S for this aspect ratio (A = 7.5)
+    assert 0.6 * 2 * np.pi * wing.planform.area < reference < 2 * np.pi * wing.planform.area
+
+
+def test_splines_do_the_work_of_the_panel_loads():
+    """Invariant: the nodal forces T^T F do on the nodal motion u the work F . (T u) that the panel
+    forces do on their load points' displacement; the downwash of a unit twist is 1 everywhere,
+    and of a plunge rate -1 (w / U = -uz' / U)."""
+    wing = lattice()
+    d1, d2, t = wing.splines
+    rng = np.random.default_rng(3)
+    u, forces = rng.normal(size=2 * wing.nodes), rng.normal(size=wing.size)
+    assert (t.T @ forces) @ u == pytest.approx(forces @ (t @ u), rel=1e-13)
+    np.testing.assert_array_equal(d1 @ uniform_twist(wing), np.ones(wing.size))
+    plunge = np.zeros(2 * wing.nodes)
+    plunge[0::2] = 1.0
+    np.testing.assert_array_equal(d2 @ plunge, -np.ones(wing.size))
+    np.testing.assert_allclose(t @ plunge, 1.0)
+
+
+def test_every_panel_belongs_to_one_volume_and_the_edges_lie_on_the_strips():
+    wing = lattice(volumes=3, spanwise=2, chordwise=3)
+    assert wing.size == 3 * 2 * 3
+    assert set(np.round(wing.edges[::2], 12)) == {0.0, 1.0, 2.0, 3.0}
+    y = wing.right("offset_j")[:, 1]
+    lo, hi = np.asarray(wing.bounds)[wing.owner].T
+    assert np.all((lo < y) & (y < hi))
+    # the image: same x, opposite y
+    image = wing.aerogrid["offset_j"][wing.mirror]
+    np.testing.assert_allclose(image[:, 1], -y)
+    np.testing.assert_allclose(image[:, 0], wing.right("offset_j")[:, 0])
+
+
+def theodorsen(k: float, b: float, a: float, plunge: float, pitch: float) -> tuple[complex, complex]:
+    """Lift (up) and moment (nose up, about x = a b) per unit span and unit dynamic pressure of a
+    harmonic motion, h down, alpha nose up, U = 1 (Hodges & Pierce, 2nd ed., eqs. 5.290-5.291)."""
+    rho, u, w = 2.0, 1.0, k / b
+    c = hankel2(1, k) / (hankel2(1, k) + 1j * hankel2(0, k))
+    hd, hdd, ad, add = 1j * w * plunge, -(w**2) * plunge, 1j * w * pitch, -(w**2) * pitch
+    q = c * (hd + u * pitch + b * (0.5 - a) * ad)
+    lift = np.pi * rho * b**2 * (hdd + u * ad - b * a * add) + 2 * np.pi * rho * u * b * q
+    moment = (np.pi * rho * b**2 * (b * a * hdd - u * b * (0.5 - a) * ad - b**2 * (1 / 8 + a**2) * add)
+              + 2 * np.pi * rho * u * b**2 * (a + 0.5) * q)
+    return lift, moment
+
+
+#: The slender wing of the Theodorsen check: aspect ratio 80 (semi-span 40 chords), finite volumes
+#: narrow around the one where the loads are compared (y = 6-7 chords) and wide elsewhere.
+SLENDER_CUTS, SLENDER_CHORD, SLENDER_AXIS, SLENDER_K = (0.0, 4.0, 6.0, 7.0, 9.0, 14.0, 40.0), 1.0, 0.4, 0.3
+
+
+@pytest.fixture(scope="module")
+def slender():
+    planform = Planform((0.0, SLENDER_CUTS[-1]), (-SLENDER_AXIS * SLENDER_CHORD,) * 2, (SLENDER_CHORD,) * 2)
+    wing = WingLattice(planform, tuple(zip(SLENDER_CUTS[:-1], SLENDER_CUTS[1:])), 6, 6)
+    return wing, wing.generalised_forces(0.0, np.array([SLENDER_K / (0.5 * SLENDER_CHORD)]))[0]
+
+
+@pytest.mark.parametrize("plunge, pitch", [(0.0, 1.0), (1.0, 0.0)])
+def test_a_slender_wing_inboard_is_theodorsen(slender, plunge, pitch):
+    """Truth: Theodorsen's 2-D theory (exact C(k), Hankel functions) at k = omega b / U = 0.3 on a
+    wing of aspect ratio 80, at the volume 6-7 chords from the root, where the 3-D downwash is small.
+
+    Tolerances, from the lattice's own convergence measured here (6 x 6 panels a volume): the lift
+    differs by 0.9-1.2 % (the 3-D downwash of A = 80 and the lattice), held to 3 %; the moment about
+    the elastic axis depends on the chordwise pressure distribution and converges slowly in the
+    chordwise count (4.4 % with 6 panels, 3.2 % with 8, 2.7 % with 10), held to 7 %. A sign or a
+    factor wrong in a spline (rate terms, arms) moves either by far more (a wrong sign of the rate
+    term turns the lift's lag into a lead: > 30 %)."""
+    wing, q = slender
+    b, volume = 0.5 * SLENDER_CHORD, SLENDER_CUTS.index(6.0)
+    u = np.zeros(2 * wing.nodes)
+    u[0::2], u[1::2] = -plunge, pitch  # uz up = -h
+    forces = q @ u / (SLENDER_CUTS[volume + 1] - SLENDER_CUTS[volume])
+    lift, moment = forces[2 * volume], forces[2 * volume + 1]
+    lift_2d, moment_2d = theodorsen(SLENDER_K, b, 2 * SLENDER_AXIS - 1, plunge, pitch)
+    assert abs(lift - lift_2d) <= 0.03 * abs(lift_2d)
+    assert abs(moment - moment_2d) <= 0.07 * abs(moment_2d)
