@@ -14,6 +14,12 @@ def _repository_root(monkeypatch):
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join(filter(None, [str(ROOT / "src"), os.environ.get("PYTHONPATH")])))
 
 
+@pytest.fixture(autouse=True)
+def _table_cache(monkeypatch, tmp_path_factory):
+    """The doublet lattice's tables go to one folder of this session, never the user's cache."""
+    monkeypatch.setenv("DPFLUTTER_CACHE_DIR", str(tmp_path_factory.getbasetemp() / "dpflutter-cache"))
+
+
 @pytest.fixture
 def refuse_field(monkeypatch):
     """refuse_field(path) makes the derivative of the field ``path`` refused, as that of a field

@@ -44,10 +44,10 @@ def static_divergence_speeds(model, case):
     return np.sort(np.sqrt(u2))
 
 
-@pytest.mark.parametrize("aerodynamics", ["strip", "modified-strip"])
+@pytest.mark.parametrize("aerodynamics", ["strip", "modified-strip", "doublet-lattice"])
 @pytest.mark.parametrize("case", ["wing-only", "coupled"])
 def test_divergence_speed_agrees_with_the_static_eigenproblem(case, aerodynamics):
-    model = variant(wing={"aerodynamic_model": aerodynamics})
+    model = variant(wing={"aerodynamic_model": aerodynamics, "lattice": {"spanwise": 1, "chordwise": 4}})
     result = analyze(model, case)
     exact = static_divergence_speeds(model, case)[0]
     assert abs(result.divergence.speed - exact) < 0.01

@@ -109,7 +109,7 @@ CASES = {
     "too many propellers": (lambda d: d.update(propellers=d["propellers"] * 1001), "propellers", ["at most 1000"]),
     "name not text": (setter("name", 2006), "name", ["must be text"]),
     "reduced modes above the DOFs": (setter("analysis", {"reduced_modes": 100}), "analysis.reduced_modes", ["<= the 32"]),
-    "unknown aerodynamic model": (setter("wing", "aerodynamic_model", "panel"), "wing.aerodynamic_model", ["'strip' or 'modified-strip'"]),
+    "unknown aerodynamic model": (setter("wing", "aerodynamic_model", "panel"), "wing.aerodynamic_model", ["'strip', 'modified-strip' or 'doublet-lattice'"]),
     "unknown compressibility": (setter("flight", "compressibility", "karman-tsien"), "flight.compressibility", ["'prandtl-glauert'"]),
     "speed of sound without compressibility": (
         setter("flight", "speed_of_sound", 340.0), "flight.speed_of_sound", ["only with compressibility: prandtl-glauert"]),
