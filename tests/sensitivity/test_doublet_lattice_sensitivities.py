@@ -1,0 +1,43 @@
+"""Sensitivities with the doublet lattice against central differences of the whole analysis."""
+
+import pytest
+
+import dpflutter
+from dpflutter.analysis import critical_speeds
+from dpflutter.studies.paths import with_values
+
+#: The analyses' speed tolerance, m/s: with a 1e-3 relative step it resolves the derivatives to
+#: 1e-6 / (2e-3 p) per unit, below 1e-5 of them for every field here.
+TIGHT = 1e-6
+#: structural, mass, propeller and planform fields (the last two recompute the lattice's tables)
+FIELDS = ("wing.torsional_stiffness", "wing.mass_per_length", "propellers[0].nacelle_mass", "wing.chord[0]", "wing.semi_span")
+
+
+@pytest.fixture(scope="module")
+def lattice_data():
+    data = dpflutter.load_model("examples/p2006t.yaml").model_dump(mode="json")
+    data["analysis"]["speed_tolerance"] = TIGHT
+    data["flight"].update({"speed_range": [120.0, 240.0], "speed_points": 25})  # around both onsets: a faster sweep
+    data["wing"].update({"aerodynamic_model": "doublet-lattice", "lattice": {"spanwise": 1, "chordwise": 4}})
+    return data
+
+
+@pytest.fixture(scope="module")
+def lattice_sensitivities(lattice_data):
+    return dpflutter.sensitivities(dpflutter.Model.model_validate(lattice_data), list(FIELDS))
+
+
+@pytest.mark.parametrize("path", FIELDS)
+def test_derivatives_match_central_differences(lattice_data, lattice_sensitivities, path):
+    """Truth: (V(p + h) - V(p - h)) / (2 h), h = 1e-3 p, of the search at a 1e-6 m/s tolerance, on
+    the coupled P2006T with a small lattice (1 x 4 panels a volume: the derivatives' accuracy does
+    not depend on the lattice's size). Their truncation error is h^2 V''' / 6, about 1e-6 of the
+    derivative here; agreement to 1e-4 relative, or to the differences' resolution for a speed that
+    does not depend on the field (divergence on the wing's mass: a static instability)."""
+    s = lattice_sensitivities
+    p = s.values[path]
+    h = 1e-3 * p
+    up, down = (critical_speeds(with_values(lattice_data, {path: p + d})) for d in (h, -h))
+    for key in ("flutter_speed", "divergence_speed"):
+        numeric = (up[key] - down[key]) / (2 * h)
+        assert abs(s.derivative(path, key) - numeric) <= 1e-4 * abs(numeric) + TIGHT / h, (key, numeric)
