@@ -92,3 +92,21 @@ def test_goland_wing_flutters_as_sharpys_uvlm():
     assert result.critical is flutter
     assert abs(flutter.speed - 166.0) <= 0.03 * 166.0
     assert 64.0 <= 2 * np.pi * flutter.frequency_hz <= 75.0
+
+
+def test_mach_interpolation_between_lattice_solutions():
+    """Truth: the lattice solved at the exact Mach number U / a. With Prandtl-Glauert the system's
+    steady aerodynamic stiffness K_air(U) interpolates fits at LATTICE_NODES Mach numbers of the
+    speed range (P2006T: up to 300 m/s, Mach 0.91); between the nodes it is within 1e-3 of the
+    largest entry of the exact one (4.6e-4 measured), at the nodes to rounding."""
+    data = dpflutter.load_model("examples/p2006t.yaml").model_dump()
+    data["wing"].update(SMALL)
+    data["flight"]["compressibility"] = "prandtl-glauert"
+    model = Model.model_validate(data)
+    system = build_system(model, "wing-only", constrain=False)
+    lattice, rows, a = wing_lattice(wing_structure(model.wing)), free_rows(model), model.flight.sound_speed
+    for speed in (70.0, 190.0, 265.0, 300.0):
+        k_air = (system.matrix("stiffness", speed) - system.matrix("stiffness", 0.0))[np.ix_(rows, rows)]
+        exact = -0.5 * air_density(model) * speed**2 * lattice_fit(lattice, speed / a).matrices[0][2:, 2:]
+        tolerance = 1e-12 if speed == 300.0 else 1e-3  # the last node is the top of the range
+        assert np.abs(k_air - exact).max() <= tolerance * np.abs(exact).max(), speed

@@ -31,8 +31,10 @@ MODIFIED_STRIP_NODES = 6
 
 
 #: Lagrange nodes of the doublet lattice's interpolation in beta: each costs one set of lattice
-#: tables (docs/validation.md: Mach interpolation of the doublet lattice).
-LATTICE_NODES = 3
+#: tables. Between the nodes the steady aerodynamic matrix of the P2006T differs from a lattice
+#: solved at the exact Mach number by 5e-4 of its largest entry for a speed range up to Mach 0.91
+#: (2 nodes: 4e-2, 3: 4e-3, 5: 7e-5; tests/coupling/test_doublet_lattice_system.py).
+LATTICE_NODES = 4
 
 
 def beta(mach: np.ndarray | float) -> np.ndarray:

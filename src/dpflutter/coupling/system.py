@@ -182,8 +182,9 @@ def add_lattice_aerodynamics(
         z_l' = S q' - gamma_l (U / b) z_l            (LAGS lag vectors z_l of u's size)
 
     compressibility: (speed of sound m/s, beta nodes): A0, A1 and A_(2+l) are interpolated in
-    beta between fits at the nodes' Mach numbers (Lagrange, :class:`PrandtlGlauert` without the
-    1 / beta factor); the apparent mass A2 and the poles are those of the first node (Mach 0).
+    beta between fits at the nodes' Mach numbers, beta A(beta) by Lagrange polynomials
+    (:class:`PrandtlGlauert`); the apparent mass A2 and the poles are those of the first node
+    (Mach 0), since the mass matrix cannot depend on the airspeed.
     Returns the added air mass matrix it put into ``system.mass``.
     """
     lattice = wing_lattice(structure)
@@ -207,7 +208,7 @@ def add_lattice_aerodynamics(
     system.add(Power(0), lag_from_rate=np.vstack([select] * poles.size))
     for k, fit in enumerate(fits):
         def coefficient(power: int):
-            return Power(power) if a is None else PrandtlGlauert(power, a, nodes, k, circulatory=False)
+            return Power(power) if a is None else PrandtlGlauert(power, a, nodes, k)
         lags = np.hstack([select.T @ lag[2:, 2:] for lag in fit.matrices[3:]])
         system.add(coefficient(2), stiffness=-half * on_q(fit.matrices[0]), lag_coupling=half * lags)
         system.add(coefficient(1), damping=-half * b * on_q(fit.matrices[1]))
