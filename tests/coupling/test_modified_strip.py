@@ -130,3 +130,27 @@ def test_compressibility_raises_the_lift_and_lowers_the_divergence_speed():
         if aero == "strip":
             beta = float(compressibility.beta(found / model.flight.sound_speed))
             assert abs(found**2 / (beta * base**2) - 1) < 2e-4  # speed tolerance 0.01 m/s on ~150 m/s
+
+
+def test_yates_collocation_point_and_pitch_rate_moment_as_published():
+    """Truth: Yates' modified strip as published (NASA LAR-10199, flutter.f90 of the Public Domain
+    Aeronautical Software collection): Theodorsen's 1/2 becomes c_la / 2 pi + a_c, with a_c the
+    local aerodynamic centre aft of mid-chord in semi-chords, so the downwash is taken
+    d = b (c_la / 2 pi + a_c - a) aft of the elastic axis and the pitch-rate apparent moment is
+    -pi rho b^3 U (c_la / 2 pi + a_c - a) alpha'. Written here from those formulas, to rounding."""
+    from dpflutter.aero.wagner import strip_aerodynamics
+
+    model = variant(wing={"aerodynamic_model": "modified-strip", "lift_curve_slope": 5.9, "aerodynamic_center": 0.27})
+    g = wing_strips(wing_structure(model.wing)).geometry
+    b, a = g.semi_chord, 2 * model.wing.elastic_axis - 1
+    a_c = 2 * np.asarray(g.aerodynamic_center) - 1
+    arm = b * (g.lift_curve_slope / (2 * np.pi) + a_c - a)
+    np.testing.assert_allclose(g.collocation_arm, arm, rtol=1e-13)
+    aero = strip_aerodynamics(g, 1.0)
+    np.testing.assert_allclose(aero.w_rate[:, 0, 1], arm, rtol=1e-13)
+    np.testing.assert_allclose(aero.c1_apparent[:, 1, 1], np.pi * b**2 * g.width * b * arm / b, rtol=1e-13)
+    # strip theory keeps Theodorsen's: the three-quarter chord and (1/2 - a)
+    strip = wing_strips(wing_structure(load_model(EXAMPLE).wing)).geometry
+    np.testing.assert_allclose(strip.collocation_arm, strip.semi_chord * (0.5 - a), rtol=1e-13)
+    np.testing.assert_allclose(strip_aerodynamics(strip, 1.0).c1_apparent[:, 1, 1],
+                               np.pi * strip.semi_chord**3 * strip.width * (0.5 - a), rtol=1e-13)

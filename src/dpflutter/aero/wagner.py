@@ -21,8 +21,10 @@ Generalised forces on (h, alpha) are (-L, M); every coefficient is a monomial in
 aerodynamic matrices are returned split by their power of U, and the circulatory terms (those
 proportional to a0) apart from the apparent-mass ones.
 
-Modified strip analysis (Yates; docs/theory.md sec. 3.1) gives every strip its own a0 and x_ac:
-all geometry may be per strip.
+Modified strip analysis (Yates; docs/theory.md sec. 3.1) gives every strip its own a0 and x_ac,
+and Theodorsen's 1/2 becomes c_la / 2 pi + a_c (a_c = 2 x_ac / c - 1) wherever it appears: the
+collocation point and the pitch-rate apparent moment (``StripGeometry.collocation``). All
+geometry may be per strip.
 """
 
 from __future__ import annotations
@@ -41,7 +43,11 @@ class StripGeometry:
     """Strips (vectorised, leading axis s): semi-chord b (m), width (m), and chordwise points.
 
     elastic_axis, aerodynamic_center: chord fractions from the leading edge; lift_curve_slope:
-    a0, 1/rad. Each is one number for all strips or one per strip (s,).
+    a0, 1/rad; collocation: None for Theodorsen's collocation point, half a chord behind the
+    aerodynamic centre, and pitch-rate apparent moment arm b (1/2 - a); else Yates' (modified
+    strip, NASA LAR-10199): the point ``collocation`` = c_la / 2 pi semi-chords behind the
+    aerodynamic centre, and the same arm d = b (c_la / 2 pi + a_c - a) for the pitch-rate
+    apparent moment. Each is one number for all strips or one per strip (s,).
     """
 
     semi_chord: np.ndarray
@@ -49,6 +55,7 @@ class StripGeometry:
     elastic_axis: float | np.ndarray
     aerodynamic_center: float | np.ndarray
     lift_curve_slope: float | np.ndarray
+    collocation: float | np.ndarray | None = None
 
     @property
     def a(self) -> np.ndarray:
@@ -63,7 +70,14 @@ class StripGeometry:
     @property
     def collocation_arm(self) -> np.ndarray:
         """d: collocation (rear neutral) point aft of the elastic axis, m."""
-        return 2.0 * self.semi_chord * (self.aerodynamic_center + 0.5 - self.elastic_axis)
+        behind = 1.0 if self.collocation is None else self.collocation  # semi-chords aft of the aerodynamic centre
+        return self.semi_chord * (2.0 * (self.aerodynamic_center - self.elastic_axis) + behind)
+
+    @property
+    def pitch_rate_arm(self) -> np.ndarray:
+        """Arm of the non-circulatory pitch-rate moment -pi rho b^2 U arm alpha', m: b (1/2 - a)
+        (Theodorsen), or the collocation arm d (Yates)."""
+        return self.semi_chord * (0.5 - self.a) if self.collocation is None else self.collocation_arm
 
 
 @dataclass(frozen=True)
@@ -112,7 +126,7 @@ def strip_aerodynamics(strips: StripGeometry, density: float) -> StripAerodynami
     c1 = direct * circ[:, None, None] * lift_row[:, :, None] * w_rate_row[:, None, :]
     c1_apparent = np.zeros((n, 2, 2))
     c1_apparent[:, 0, 1] = apparent  # -L: pi rho b^2 U alpha'
-    c1_apparent[:, 1, 1] = apparent * b * (0.5 - a)  # M: -pi rho b^3 U (1/2 - a) alpha'
+    c1_apparent[:, 1, 1] = apparent * strips.pitch_rate_arm  # M: -pi rho b^3 U (1/2 - a) alpha'
     k2 = direct * circ[:, None, None] * lift_row[:, :, None] * w_angle_row[:, None, :]
     # lag part of Q: sum_j A_j beta_j (U/b) z_j; it enters the left side as -U^2 lag2 @ z
     lag2 = -(circ / b)[:, None, None] * lift_row[:, :, None] * (JONES_A * JONES_BETA)[None, None, :]

@@ -68,7 +68,8 @@ def wing_strips(structure: WingStructure, mach: float = 0.0) -> StripLayout:
     by the coefficient, :mod:`dpflutter.aero.compressibility`). ``modified-strip``: each strip's
     lift and its centre are the lattice load integrated over the strip (conservatively), and the
     given 2-D section values are corrected by the lattice's 3-D-to-2-D ratio and shift:
-    a0_s = a0 (c_l_alpha,s / 2 pi), x_ac,s = x_ac + (x_ac,lattice,s - c/4) (docs/theory.md sec. 3.1).
+    a0_s = a0 (c_l_alpha,s / 2 pi), x_ac,s = x_ac + (x_ac,lattice,s - c/4); Yates' collocation
+    point a0_s / 2 pi semi-chords behind x_ac,s (docs/theory.md sec. 3.1).
     """
     mesh, wing = structure.mesh, structure.wing
     nodes = np.arange(1, mesh.n_nodes)
@@ -76,7 +77,7 @@ def wing_strips(structure: WingStructure, mach: float = 0.0) -> StripLayout:
     centre = bounds.mean(axis=1)
     chord = structure.sections.chord(centre)
     width = bounds[:, 1] - bounds[:, 0]
-    slope, ac = wing.lift_curve_slope, wing.aerodynamic_center
+    slope, ac, collocation = wing.lift_curve_slope, wing.aerodynamic_center, None
     if wing.aerodynamic_model == "modified-strip":
         planform = wing_planform(wing)
         lift, x_center = steady_loading(planform, mach).on_strips(bounds)
@@ -84,7 +85,8 @@ def wing_strips(structure: WingStructure, mach: float = 0.0) -> StripLayout:
         center = (x_center - planform.leading_edge_at(centre)) / chord
         slope = wing.lift_curve_slope * lift_slope / THIN_AIRFOIL_SLOPE
         ac = wing.aerodynamic_center + center - THIN_AIRFOIL_CENTER
-    geometry = StripGeometry(0.5 * chord, width, wing.elastic_axis, ac, slope)
+        collocation = slope / THIN_AIRFOIL_SLOPE  # Yates: c_la / 2 pi semi-chords behind the centre
+    geometry = StripGeometry(0.5 * chord, width, wing.elastic_axis, ac, slope, collocation)
     return StripLayout(nodes, geometry)
 
 
@@ -149,13 +151,15 @@ def add_wing_aerodynamics(
         system.add(Power(0), lag_from_rate=lag_rows(aero.w_rate))
         return air_mass
     # Prandtl-Glauert: the circulatory terms of every node scale with its coefficient; the
-    # collocation point (in w_rate) moves with the aerodynamic centre, so it is interpolated too
-    system.add(Power(1), damping=to_q(aero.c1_apparent), lag_from_q=lag_rows(aero.w_angle), lag_decay=decay)
+    # collocation point (in w_rate) and, with Yates' arm, the pitch-rate apparent moment move with
+    # the aerodynamic centre and the lift slope, so they are interpolated too (without 1 / beta)
+    system.add(Power(1), lag_from_q=lag_rows(aero.w_angle), lag_decay=decay)
     for k, part in enumerate(parts):
         system.add(PrandtlGlauert(1, a, nodes, k), damping=to_q(part.c1_circulatory))
         system.add(PrandtlGlauert(2, a, nodes, k), stiffness=to_q(part.k2), lag_coupling=lag_coupling(part.lag2))
-        rate = Power(0) if len(nodes) == 1 else PrandtlGlauert(0, a, nodes, k, circulatory=False)
-        system.add(rate, lag_from_rate=lag_rows(part.w_rate))
+        shape = {p: Power(p) if len(nodes) == 1 else PrandtlGlauert(p, a, nodes, k, circulatory=False) for p in (0, 1)}
+        system.add(shape[0], lag_from_rate=lag_rows(part.w_rate))
+        system.add(shape[1], damping=to_q(part.c1_apparent))
     return air_mass
 
 
