@@ -1,6 +1,6 @@
-"""Strip theory against the modified strip analysis on the Goland, HALE and P2006T wings.
+"""Strip theory against the modified strip analysis and the doublet lattice on the Goland, HALE and P2006T wings.
 
-    python examples/modified_strip.py          # the flutter tables of docs/validation.md (issue 13)
+    python examples/modified_strip.py          # the flutter tables of docs/validation.md
 
 Columns (critical speed, m/s; F flutter, D divergence; flutter frequency in brackets, Hz):
 
@@ -8,26 +8,21 @@ Columns (critical speed, m/s; F flutter, D divergence; flutter frequency in brac
 - ``modified``: ``wing.aerodynamic_model: modified-strip`` (docs/theory.md sec. 3.1);
 - ``modified 64x16``: the same with a lattice of twice the panels in each direction (lattice
   convergence of the flutter result);
-- ``diagnostic``: NOT a model of the tool, a bound to explain the difference to 3-D unsteady
-  methods: the modified strip's steady (3-D) lift with the 2-D initial response of strip theory,
-  i.e. the direct share (1 - A1 - A2) of the Wagner response keeps a0 = 2 pi and the lag
-  states carry the rest, so that the steady lift is the lattice's. A finite wing's indicial
-  lift starts near the 2-D value (R. T. Jones, NACA Report 681, 1940);
+- ``doublet lattice``: ``wing.aerodynamic_model: doublet-lattice`` (docs/theory.md sec. 3.3),
+  the 3-D unsteady reference of the same wing;
 - ``modified + PG``: with ``flight.compressibility: prandtl-glauert`` (speed of sound: ISA at
   the altitude whose density the model uses).
 """
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 from unittest import mock
 
-import numpy as np
 from scipy.optimize import brentq
 
 import dpflutter
-from dpflutter.aero import lifting_surface, wagner
+from dpflutter.aero import lifting_surface
 from dpflutter.model.atmosphere import density, speed_of_sound
 from dpflutter.model.schema import Model
 
@@ -52,15 +47,6 @@ def isa_speed_of_sound_at_density(rho: float) -> float:
     return speed_of_sound(brentq(lambda h: density(h) - rho, -500.0, 20000.0))
 
 
-def two_d_initial_response(strips: wagner.StripGeometry, rho: float) -> wagner.StripAerodynamics:
-    """Diagnostic strip terms: 2-D direct (initial) circulatory share, lag share scaled to the 3-D steady lift."""
-    three_d = wagner.strip_aerodynamics(strips, rho)
-    two_d = wagner.strip_aerodynamics(dataclasses.replace(strips, lift_curve_slope=2 * np.pi), rho)
-    direct = 1.0 - wagner.JONES_A.sum()
-    lag_share = (np.asarray(strips.lift_curve_slope) - 2 * np.pi * direct) / (2 * np.pi * (1.0 - direct))
-    return dataclasses.replace(three_d, c1_circulatory=two_d.c1_circulatory, k2=two_d.k2, lag2=two_d.lag2 * lag_share[:, None, None])
-
-
 def cell(model: Model, case: str) -> str:
     r = dpflutter.analyze(model, case)
     c = r.critical
@@ -83,8 +69,7 @@ def row(path: Path, flight: dict, case: str) -> list[str]:
 
     with mock.patch("dpflutter.coupling.system.steady_loading", fine_lattice):
         out.append(cell(variant(path, modified, flight), case))
-    with mock.patch("dpflutter.coupling.system.strip_aerodynamics", two_d_initial_response):
-        out.append(cell(variant(path, modified, flight), case))
+    out.append(cell(variant(path, {"aerodynamic_model": "doublet-lattice"}, flight), case))
     compressible = {"compressibility": "prandtl-glauert", **flight}
     if "density" in flight:
         compressible["speed_of_sound"] = round(isa_speed_of_sound_at_density(flight["density"]), 1)
@@ -95,7 +80,7 @@ def row(path: Path, flight: dict, case: str) -> list[str]:
 
 
 def main() -> None:
-    print("| wing, case | strip | modified | modified 64x16 | diagnostic | modified + PG |")
+    print("| wing, case | strip | modified | modified 64x16 | doublet lattice | modified + PG |")
     print("| --- | --- | --- | --- | --- | --- |")
     for label, name, flight, cases in WINGS:
         for case in cases:

@@ -1,7 +1,8 @@
 """The one assembly step: wing structure, strip aerodynamics and propellers into one system.
 
 Generalised coordinates q = [free wing DOFs (6 per node, root clamped), theta_0, psi_0,
-theta_1, psi_1, ...]; lag states z = two per aerodynamic strip. Cases:
+theta_1, psi_1, ...]; lag states z = two per aerodynamic strip (strip theory), or LAGS per free
+nodal plunge and twist (doublet lattice, :func:`add_lattice_aerodynamics`). Cases:
 
 - ``coupled``: flexible wing with its aerodynamics and all propellers;
 - ``wing-only``: the paper's clean wing, no propellers at all;

@@ -7,6 +7,9 @@ and n_lag = 4 E Wagner lag states (two per strip, one strip per free node):
 
     N = 2 (6 * 2 E + 2 P) + 4 E,     bytes = 16 * batch * N^2 + 2 * 16 * speeds * N,
 
+(the doublet lattice has 2 LAGS lag states per free node, N = 2 (6 * 2 E + 2 P) + 12 E, and its
+kernel needs LATTICE_ARRAYS complex arrays of its panels squared while the tables are computed)
+
 counting each entry as a complex number (16 bytes; the matrices are real, but LAPACK's copies
 and workspace take about as much again, so 16 bytes per entry bounds the measured peak: 0.58 GB
 resident against an estimate of 0.73 GB for E = 30, batch 64) plus the eigenvalues of the whole
@@ -23,6 +26,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from dpflutter.aero.lattice_tables import LAGS
+
 #: Share of the available memory one analysis may plan to use.
 MEMORY_FRACTION = 0.5
 #: Speeds per batched eigenvalue call, as in ``dpflutter.solve.tracking.CHUNK``.
@@ -30,9 +35,20 @@ BATCH = 64
 GIB = 1024.0**3
 
 
-def state_size(elements: int, propellers: int) -> int:
-    """Dimension N of the coupled state matrix (see the module docstring)."""
-    return 2 * (6 * 2 * elements + 2 * propellers) + 4 * elements
+#: Complex (N, N) arrays PanelAero's doublet-lattice kernel holds at its peak for N panels
+#: (measured with tracemalloc: 29-31 for 64-192 panels).
+LATTICE_ARRAYS = 32
+
+
+def state_size(elements: int, propellers: int, lags: int = 2) -> int:
+    """Dimension N of the coupled state matrix (see the module docstring); ``lags``: lag states
+    per free node and per plunge/twist pair (Wagner: 2 per strip; doublet lattice: LAGS per DOF, 2 LAGS)."""
+    return 2 * (6 * 2 * elements + 2 * propellers) + 2 * lags * elements
+
+
+def lattice_memory(panels: int) -> float:
+    """Bytes of the doublet lattice's kernel for ``panels`` panels on both halves."""
+    return LATTICE_ARRAYS * 16.0 * panels**2
 
 
 def batch_size(speed_points: int) -> int:
@@ -43,10 +59,11 @@ def batch_size(speed_points: int) -> int:
     return max(1, min(int(CHUNK), speed_points + 1))
 
 
-def memory_estimate(elements: int, propellers: int, speed_points: int) -> float:
-    """Bytes the flutter sweep of such a model needs at its peak (module docstring)."""
-    n = state_size(elements, propellers)
-    return 16.0 * batch_size(speed_points) * n * n + 2 * 16.0 * (speed_points + 1) * n
+def memory_estimate(elements: int, propellers: int, speed_points: int, lags: int = 2, panels: int = 0) -> float:
+    """Bytes the flutter sweep of such a model needs at its peak (module docstring), or its
+    doublet lattice of ``panels`` panels (both halves), whichever is larger."""
+    n = state_size(elements, propellers, lags)
+    return max(16.0 * batch_size(speed_points) * n * n + 2 * 16.0 * (speed_points + 1) * n, lattice_memory(panels))
 
 
 def available_memory() -> float | None:
@@ -80,8 +97,12 @@ ALWAYS_AVAILABLE = 64 * 2**20
 
 def memory_problem(model, available: float | None = None) -> str | None:
     """The rule text if ``model``'s sweep would need more than its share of memory, else None."""
-    elements, props, points = model.wing.elements, len(model.propellers), model.flight.speed_points
-    need = memory_estimate(elements, props, points)
+    wing = model.wing
+    elements, props, points = wing.elements, len(model.propellers), model.flight.speed_points
+    lags, panels = 2, 0
+    if wing.aerodynamic_model == "doublet-lattice":
+        lags, panels = 2 * LAGS, 2 * (2 * elements + 1) * wing.lattice.spanwise * wing.lattice.chordwise
+    need = memory_estimate(elements, props, points, lags, panels)
     if available is None:
         if need <= ALWAYS_AVAILABLE:
             return None  # no need to ask the system (it costs ~1 ms a model in a study)
@@ -90,10 +111,11 @@ def memory_problem(model, available: float | None = None) -> str | None:
         return None
     if need <= MEMORY_FRACTION * available:
         return None
-    n = state_size(elements, props)
+    n = state_size(elements, props, lags)
+    lattice = f", doublet lattice of {panels} panels" if panels else ""
     return (
         f"too large for this machine: the flutter sweep would need about {need / GIB:.1f} GiB "
         f"(state matrix N = {n} for {elements} elements and {props} propellers, batch of "
-        f"{batch_size(points)} speeds), more than {MEMORY_FRACTION:.0%} of the {available / GIB:.1f} GiB "
-        "available; use fewer elements (docs/reliability.md)"
+        f"{batch_size(points)} speeds{lattice}), more than {MEMORY_FRACTION:.0%} of the {available / GIB:.1f} GiB "
+        f"available; use fewer elements{' or a smaller wing.lattice' if panels else ''} (docs/reliability.md)"
     )
