@@ -87,19 +87,27 @@ def sampling_table() -> None:
         for label, path, flight, case in WINGS:
             model = variant(path, None, flight)
             error = fit(wing_lattice(wing_structure(model.wing)), 0.0).error
-            with mock.patch("dpflutter.coupling.system.lattice_fit", fit):
+            with mock.patch("dpflutter.coupling.system.lattice_fit", fit), mock.patch("dpflutter.coupling.system.LAGS", lags):
                 text, _ = cell(model, case)
             out.append(f"{text}; fit {100 * error:.1f} %")
         print(f"| {name} | " + " | ".join(out) + " |")
 
 
+def both(model: Model, case: str) -> str:
+    """Divergence and flutter speeds (m/s) of ``model``, the critical one in bold."""
+    r = dpflutter.analyze(model, case)
+    parts = [(o, f"{o.speed:.1f} {o.kind[0].upper()}") for o in (r.divergence, r.flutter) if o is not None]
+    return " (".join(f"**{t}**" if o is r.critical else t for o, t in parts) + (")" if len(parts) == 2 else "")
+
+
 def table3() -> None:
     path = ROOT / "examples/p2006t.yaml"
-    print("| case | paper | strip | doublet lattice |")
-    print("| --- | --- | --- | --- |")
+    pg = {"compressibility": "prandtl-glauert"}
+    print("| case | paper | strip | doublet lattice | doublet lattice + Prandtl-Glauert |")
+    print("| --- | --- | --- | --- | --- |")
     for case, paper in (("wing-only", "149 m/s"), ("propellers-only", "225 m/s"), ("coupled", "160 m/s")):
-        strip = cell(variant(path, {}), case)[0]
-        print(f"| {case} | {paper} | {strip} | {cell(variant(path), case)[0]} |")
+        cells = [both(variant(path, {}), case), both(variant(path), case), both(variant(path, None, pg), case)]
+        print(f"| {case} | {paper} | " + " | ".join(cells) + " |")
 
 
 def process_seconds(args: list[str], env: dict) -> tuple[float, float]:

@@ -9,6 +9,7 @@ import numpy as np
 
 from dpflutter.analysis.basis import BasisChoice
 from dpflutter.coupling.participation import Participation
+from dpflutter.coupling.system import lattice_summary
 from dpflutter.solve.critical import Crossing, first_onset
 
 if TYPE_CHECKING:
@@ -79,11 +80,16 @@ class FlutterResult:
 
     @property
     def aerodynamics(self) -> dict | None:
-        """The wing's aerodynamic model and the compressibility correction the result was computed with."""
+        """The wing's aerodynamic model and the compressibility correction the result was computed
+        with; for the doublet lattice also its panels, lag poles and fit error
+        (:func:`dpflutter.coupling.system.lattice_summary`)."""
         if self.problem is None:
             return None
         model = self.problem.model
-        return {"model": model.wing.aerodynamic_model, "compressibility": model.flight.compressibility}
+        out = {"model": model.wing.aerodynamic_model, "compressibility": model.flight.compressibility}
+        if model.wing.aerodynamic_model == "doublet-lattice" and self.case != "propellers-only":
+            out["lattice"] = lattice_summary(model)
+        return out
 
     def below_range(self, crossing: Crossing) -> bool:
         """Whether a crossing lies below the lowest requested speed."""

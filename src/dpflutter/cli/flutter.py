@@ -52,6 +52,12 @@ def print_table(result) -> None:
     aero = result.aerodynamics
     if aero is not None:
         click.echo(f"aerodynamics: {aero['model']} theory, {aero['compressibility']}")
+        lattice = aero.get("lattice")
+        if lattice is not None:
+            poles = ", ".join(f"{p:.3g}" for p in lattice["lag_poles"])
+            click.echo(f"lattice: {lattice['panels']} panels ({lattice['volumes']} volumes x {lattice['spanwise']} x "
+                       f"{lattice['chordwise']}, both halves), {lattice['lag_states']} lag states; Roger's fit: poles {poles} "
+                       f"(k = omega b / U, b = {lattice['reference_semichord_m']:.4g} m), error {100 * lattice['fit_error']:.1f} %")
     if result.basis is not None:
         click.echo(f"basis: {result.basis.describe()}")
     click.echo("")

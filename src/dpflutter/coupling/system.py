@@ -176,6 +176,21 @@ def lattice_lag_count(structure: WingStructure) -> int:
     return LAGS * 2 * (structure.mesh.n_nodes - 1)
 
 
+def lattice_summary(model: Model) -> dict:
+    """What the doublet lattice of ``model`` is made of, for reports: panels (both halves), the
+    lattice per volume, the lag poles (reduced, k = omega b / U), b (m) and Roger's fit error
+    (largest relative, over the sampled frequencies and Mach nodes)."""
+    structure = wing_structure(model.wing)
+    lattice = wing_lattice(structure)
+    compressible = compressibility_nodes(model)
+    fits = [lattice_fit(lattice, node_mach(b)) for b in (compressible[1] if compressible else (1.0,))]
+    return {
+        "panels": 2 * lattice.size, "volumes": lattice.nodes, "spanwise": lattice.spanwise, "chordwise": lattice.chordwise,
+        "lag_poles": list(fits[0].poles), "reference_semichord_m": reference_semichord(lattice.planform),
+        "fit_error": max(fit.error for fit in fits), "lag_states": lattice_lag_count(structure),
+    }
+
+
 def add_lattice_aerodynamics(
     system: SecondOrderSystem, structure: WingStructure, density: float,
     compressibility: tuple[float, tuple[float, ...]] | None = None,
