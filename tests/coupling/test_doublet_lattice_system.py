@@ -82,9 +82,9 @@ def test_goland_wing_flutters_as_sharpys_uvlm():
     at rho 1.02. Accepted: within 3 % (the spread of 3-D methods on this wing: PanelAero's DLM with
     a p-k loop gives 165.5-168.4 m/s from 6 x 16 to 16 x 40 panels), flutter frequency 64-75 rad/s
     (Goland's and SHARPy's flutter modes, 69-70 rad/s). The beam has 5 elements here (its first three
-    modes within 0.3 % of 10 elements') and the default lattice on its volumes (2 x 8 a volume),
+    modes within 0.3 % of 10 elements') and the default lattice on its volumes (3 x 8 a volume),
     so that the test takes seconds; docs/validation.md has the 10-element wing and the lattice
-    convergence (5 elements: 166.8 m/s, 69.9 rad/s; 10 elements: 168.0 m/s, 69.8 rad/s)."""
+    convergence (5 elements: 167.6 m/s, 69.8 rad/s; 10 elements: 168.4 m/s, 69.8 rad/s)."""
     data = dpflutter.load_model("tests/data/goland_sharpy.yaml").model_dump()
     data["wing"]["elements"] = 5
     result = dpflutter.analyze(Model.model_validate(data), "wing-only")

@@ -344,8 +344,9 @@ class Lattice(Strict):
     """Panels of the doublet lattice (``aerodynamic_model: doublet-lattice``, docs/theory.md sec. 3.3)."""
 
     spanwise: Whole = Field(
-        2, ge=1, le=50,
-        description="count; panels of equal width across each beam node's finite volume (the strip of strip theory).",
+        3, ge=1, le=50,
+        description="count; panels of equal width across each beam node's finite volume (the strip of strip theory). "
+        "Defaults 3 x 8: flutter speeds within 0.6 % of a 3 x 12 lattice on the bundled wings (docs/validation.md).",
     )
     chordwise: Whole = Field(8, ge=1, le=50, description="count; panels of equal chord fraction from leading to trailing edge.")
 
