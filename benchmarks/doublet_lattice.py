@@ -3,6 +3,7 @@
     PYTHONPATH=src python benchmarks/doublet_lattice.py lattice     # flutter speed against the lattice
     PYTHONPATH=src python benchmarks/doublet_lattice.py sampling    # against frequencies and lag poles
     PYTHONPATH=src python benchmarks/doublet_lattice.py table3      # the paper's Table 3, strip beside lattice
+    PYTHONPATH=src python benchmarks/doublet_lattice.py pk          # the rational fit against p-k on the same tables
     PYTHONPATH=src python benchmarks/doublet_lattice.py cost        # whole `dpflutter flutter` processes
 
 The tables are cached as usual (``DPFLUTTER_CACHE_DIR``, default the XDG cache folder), so a
@@ -110,6 +111,75 @@ def table3() -> None:
         print(f"| {case} | {paper} | " + " | ".join(cells) + " |")
 
 
+def pk_flutter(model: Model, extra: tuple[float, ...], modes: int = 8) -> tuple[float, float]:
+    """(flutter speed m/s, frequency rad/s) of the wing alone by the p-k method on the lattice's
+    exact tables: at each speed and for each of the first in-vacuo modes, s solves
+    det(M s^2 + K - q_dyn Q(i k)) = 0 with k = Im(s) b / U iterated to convergence (exact where
+    Re s = 0, so the flutter crossing needs no rational fit); Q(i k) a cubic spline in k through
+    the table's samples and ``extra`` reduced frequencies near flutter. On the first ``modes``
+    in-vacuo modes (nodal DOFs, no constraint elimination)."""
+    from scipy.interpolate import CubicSpline
+    from scipy.linalg import eig
+    from scipy.optimize import brentq
+
+    from dpflutter.coupling.system import air_density
+
+    structure = wing_structure(model.wing)
+    lattice = wing_lattice(structure)
+    samples = tuple(sorted(set(tables.REDUCED_FREQUENCIES) | set(extra)))
+    q_table = tables.lattice_tables(lattice, 0.0, samples)
+    vacuum = build_system(model, "wing-only", density=0.0, constrain=False)
+    m, k = vacuum.mass, vacuum.matrix("stiffness", 0.0)
+    values, vectors = eig(k, m)
+    order = np.argsort(np.abs(values))[:modes]
+    phi = vectors[:, order].real
+    free = structure.mesh.n_nodes - 1
+    rows = (6 * np.arange(free)[:, None] + np.array([2, 4])).ravel()
+    spline = CubicSpline(samples, phi[rows].T @ q_table[:, 2:, 2:] @ phi[rows], axis=0)
+    mm, kk = phi.T @ m @ phi, phi.T @ k @ phi
+    rho, b = air_density(model), tables.reference_semichord(lattice.planform)
+    omega0 = np.sqrt(np.abs(values[order].real))
+
+    def root(speed: float, mode: int) -> complex:
+        omega = omega0[mode]
+        for _ in range(200):
+            stiffness = kk - 0.5 * rho * speed**2 * spline(omega * b / speed)
+            a = np.block([[np.zeros((modes, modes)), np.eye(modes)], [-np.linalg.solve(mm, stiffness), np.zeros((modes, modes))]])
+            s = np.linalg.eigvals(a)
+            s = s[s.imag > 0]
+            new = s[np.argmin(np.abs(s.imag - omega))]
+            if abs(new.imag - omega) < 1e-10 * omega:
+                return new
+            omega = new.imag
+        return new
+
+    lo, hi = model.flight.speed_range
+    speeds = np.linspace(max(lo, 0.05 * hi), hi, 61)  # p-k needs U > 0
+    best = None
+    for mode in range(modes):
+        growth = [root(u, mode).real for u in speeds]
+        for i in range(len(speeds) - 1):
+            if growth[i] < 0 <= growth[i + 1]:
+                u = brentq(lambda v: root(v, mode).real, speeds[i], speeds[i + 1], xtol=1e-6)
+                if best is None or u < best[0]:
+                    best = (u, root(u, mode).imag)
+                break
+    return best
+
+
+def pk_table() -> None:
+    """Roger's fit in the state space against the p-k method on the same tables (wing alone)."""
+    extra = tuple(np.linspace(0.15, 0.6, 10))
+    print("| wing | state space (Roger, 3 lags) | p-k on the tables | difference |")
+    print("| --- | --- | --- | --- |")
+    for label, path, flight, case in WINGS[:3]:
+        model = variant(path, None, flight)
+        r = dpflutter.analyze(model, "wing-only").flutter
+        speed, omega = pk_flutter(model, extra)
+        print(f"| {label} | {r.speed:.2f} m/s, {2 * np.pi * r.frequency_hz:.2f} rad/s | {speed:.2f} m/s, {omega:.2f} rad/s | "
+              f"{100 * (r.speed / speed - 1):+.2f} % |", flush=True)
+
+
 def process_seconds(args: list[str], env: dict) -> tuple[float, float]:
     """(wall, CPU) seconds of one child process running ``dpflutter`` with ``args``."""
     start, before = time.perf_counter(), os.times()
@@ -145,7 +215,7 @@ def cost(repeat: int = 3) -> None:
 
 
 def main() -> None:
-    {"lattice": lattice_table, "sampling": sampling_table, "table3": table3, "cost": cost}[sys.argv[1]]()
+    {"lattice": lattice_table, "sampling": sampling_table, "table3": table3, "pk": pk_table, "cost": cost}[sys.argv[1]]()
 
 
 if __name__ == "__main__":

@@ -81,12 +81,13 @@ def test_goland_wing_flutters_as_sharpys_uvlm():
     (tests/linear/goland_wing/test_goland_flutter.py, data in tests/data/goland_sharpy.yaml): 166 m/s
     at rho 1.02. Accepted: within 3 % (the spread of 3-D methods on this wing: PanelAero's DLM with
     a p-k loop gives 165.5-168.4 m/s from 6 x 16 to 16 x 40 panels), flutter frequency 64-75 rad/s
-    (Goland's and SHARPy's flutter modes, 69-70 rad/s). The beam has 5 elements here (its first three
-    modes within 0.3 % of 10 elements') and the default lattice on its volumes (3 x 8 a volume),
-    so that the test takes seconds; docs/validation.md has the 10-element wing and the lattice
-    convergence (5 elements: 167.6 m/s, 69.8 rad/s; 10 elements: 168.4 m/s, 69.8 rad/s)."""
+    (Goland's and SHARPy's flutter modes, 69-70 rad/s). So that the test takes seconds, the beam
+    has 5 elements (its first three modes within 0.3 % of 10 elements') and the lattice 2 x 8
+    panels a volume (176 a half): 166.8 m/s, 69.9 rad/s. The default lattice on the 10-element
+    wing gives 168.4 m/s, 69.8 rad/s, and its convergence is in docs/validation.md
+    (benchmarks/doublet_lattice.py)."""
     data = dpflutter.load_model("tests/data/goland_sharpy.yaml").model_dump()
-    data["wing"]["elements"] = 5
+    data["wing"].update({"elements": 5, "lattice": {"spanwise": 2, "chordwise": 8}})
     result = dpflutter.analyze(Model.model_validate(data), "wing-only")
     flutter = result.flutter
     assert result.critical is flutter

@@ -16,7 +16,7 @@ FIELDS = ("wing.torsional_stiffness", "wing.mass_per_length", "propellers[0].nac
 @pytest.fixture(scope="module")
 def lattice_data():
     data = dpflutter.load_model("examples/p2006t.yaml").model_dump(mode="json")
-    data["analysis"]["speed_tolerance"] = TIGHT
+    data["analysis"].update({"speed_tolerance": TIGHT, "reduced_modes": "full"})  # no basis to grow or to truncate
     data["flight"].update({"speed_range": [120.0, 240.0], "speed_points": 25})  # around both onsets: a faster sweep
     data["wing"].update({"aerodynamic_model": "doublet-lattice", "lattice": {"spanwise": 1, "chordwise": 4}})
     return data
@@ -31,7 +31,8 @@ def lattice_sensitivities(lattice_data):
 def test_derivatives_match_central_differences(lattice_data, lattice_sensitivities, path):
     """Truth: (V(p + h) - V(p - h)) / (2 h), h = 1e-3 p, of the search at a 1e-6 m/s tolerance, on
     the coupled P2006T with a small lattice (1 x 4 panels a volume: the derivatives' accuracy does
-    not depend on the lattice's size). Their truncation error is h^2 V''' / 6, about 1e-6 of the
+    not depend on the lattice's size), at full order (a reduced basis frozen for the derivative
+    but rebuilt by the differences would add its truncation: 4e-4 with 14 modes). Their truncation error is h^2 V''' / 6, about 1e-6 of the
     derivative here; agreement to 1e-4 relative, or to the differences' resolution for a speed that
     does not depend on the field (divergence on the wing's mass: a static instability)."""
     s = lattice_sensitivities
