@@ -155,11 +155,13 @@ def pk_flutter(model: Model, extra: tuple[float, ...], modes: int = 8) -> tuple[
 
     lo, hi = model.flight.speed_range
     speeds = np.linspace(max(lo, 0.05 * hi), hi, 61)  # p-k needs U > 0
+    k_max = max(samples)
     best = None
     for mode in range(modes):
-        growth = [root(u, mode).real for u in speeds]
-        for i in range(len(speeds) - 1):
-            if growth[i] < 0 <= growth[i + 1]:
+        roots = [root(u, mode) for u in speeds]
+        growth = [s.real for s in roots]
+        for i in range(len(speeds) - 1):  # crossings within the tables' frequencies only
+            if growth[i] < 0 <= growth[i + 1] and roots[i + 1].imag * b / speeds[i + 1] <= k_max:
                 u = brentq(lambda v: root(v, mode).real, speeds[i], speeds[i + 1], xtol=1e-6)
                 if best is None or u < best[0]:
                     best = (u, root(u, mode).imag)

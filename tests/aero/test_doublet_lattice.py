@@ -123,3 +123,14 @@ def test_a_slender_wing_inboard_is_theodorsen(slender, plunge, pitch):
     lift_2d, moment_2d = theodorsen(SLENDER_K, b, 2 * SLENDER_AXIS - 1, plunge, pitch)
     assert abs(lift - lift_2d) <= 0.03 * abs(lift_2d)
     assert abs(moment - moment_2d) <= 0.07 * abs(moment_2d)
+
+
+def test_importing_panelaero_leaves_numpys_warnings_on():
+    """PanelAero's DLM module switches all NumPy floating-point warnings off when imported
+    (np.seterr(all='ignore')); dpflutter restores the caller's settings. In a fresh process."""
+    import subprocess
+    import sys
+
+    code = ("import numpy as np; from dpflutter.aero.doublet_lattice import _panelaero; "
+            "before = np.geterr(); _panelaero(); assert np.geterr() == before, np.geterr()")
+    subprocess.run([sys.executable, "-c", code], check=True)
