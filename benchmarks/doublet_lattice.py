@@ -146,7 +146,7 @@ def pk_flutter(model: Model, extra: tuple[float, ...], modes: int = 8) -> tuple[
             stiffness = kk - 0.5 * rho * speed**2 * spline(omega * b / speed)
             a = np.block([[np.zeros((modes, modes)), np.eye(modes)], [-np.linalg.solve(mm, stiffness), np.zeros((modes, modes))]])
             s = np.linalg.eigvals(a)
-            s = s[s.imag > 0]
+            s = s[s.imag >= 0]
             new = s[np.argmin(np.abs(s.imag - omega))]
             if abs(new.imag - omega) < 1e-10 * omega:
                 return new
@@ -154,7 +154,7 @@ def pk_flutter(model: Model, extra: tuple[float, ...], modes: int = 8) -> tuple[
         return new
 
     lo, hi = model.flight.speed_range
-    speeds = np.linspace(max(lo, 0.05 * hi), hi, 61)  # p-k needs U > 0
+    speeds = np.linspace(max(lo, 0.4 * hi), hi, 61)  # U > 0, and k within the tables for the low modes
     k_max = max(samples)
     best = None
     for mode in range(modes):
@@ -174,12 +174,16 @@ def pk_table() -> None:
     extra = tuple(np.linspace(0.15, 0.6, 10))
     print("| wing | state space (Roger, 3 lags) | p-k on the tables | difference |")
     print("| --- | --- | --- | --- |")
-    for label, path, flight, case in WINGS[:3]:
+    for label, path, flight, case in (WINGS[0], WINGS[2], WINGS[1]):
         model = variant(path, None, flight)
         r = dpflutter.analyze(model, "wing-only").flutter
-        speed, omega = pk_flutter(model, extra)
-        print(f"| {label} | {r.speed:.2f} m/s, {2 * np.pi * r.frequency_hz:.2f} rad/s | {speed:.2f} m/s, {omega:.2f} rad/s | "
-              f"{100 * (r.speed / speed - 1):+.2f} % |", flush=True)
+        found = pk_flutter(model, extra)
+        state = f"{r.speed:.2f} m/s, {2 * np.pi * r.frequency_hz:.2f} rad/s"
+        if found is None:
+            print(f"| {label} | {state} | no crossing found | - |", flush=True)
+            continue
+        speed, omega = found
+        print(f"| {label} | {state} | {speed:.2f} m/s, {omega:.2f} rad/s | {100 * (r.speed / speed - 1):+.2f} % |", flush=True)
 
 
 def process_seconds(args: list[str], env: dict) -> tuple[float, float]:
