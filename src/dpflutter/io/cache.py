@@ -41,8 +41,8 @@ def cached(kind: str, key: tuple, compute: Callable[[], dict[str, np.ndarray]]) 
     arrays = compute()
     try:
         with atomic_path(path) as tmp:
-            with open(tmp, "wb") as out:
-                np.savez(out, **arrays)
+            with open(tmp, "wb") as out:  # atomic-ok: atomic_path's temporary file
+                np.savez(out, **arrays)  # atomic-ok: into atomic_path's temporary file
     except OSError:
         pass
     return arrays
