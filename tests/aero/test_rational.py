@@ -24,20 +24,24 @@ def test_a_rational_function_of_the_same_poles_is_recovered():
     rng = np.random.default_rng(7)
     matrices = rng.normal(size=(6, 4, 4))
     matrices[2] = matrices[2] + matrices[2].T
-    fit = roger_fit(K, rational(K, matrices, POLES), POLES)
+    skew = matrices[1] - matrices[1].T
+    matrices[1] = skew - matrices[1] @ matrices[1].T  # dissipative: symmetric part negative definite
+    fit = roger_fit(K, rational(K, matrices, POLES), POLES, dissipative=True)
     np.testing.assert_allclose(fit.matrices, matrices, atol=1e-9 * np.abs(matrices).max())
     assert fit.error < 1e-10
     np.testing.assert_allclose(fit.at(K), rational(K, matrices, POLES), atol=1e-9)
 
 
-def test_steady_term_is_exact_and_the_mass_symmetric():
-    """A0 = Q(0) bit for bit whatever the data; A2 symmetric; the error is the largest relative one."""
+def test_steady_term_is_exact_the_mass_symmetric_and_the_damping_dissipative():
+    """A0 = Q(0) bit for bit whatever the data; A2 symmetric; sym(A1) negative semi-definite (air
+    at rest takes energy from a vibrating wing, never gives it); the error is the largest relative one."""
     rng = np.random.default_rng(8)
     q = rng.normal(size=(10, 3, 3)) + 1j * rng.normal(size=(10, 3, 3))
     q[0] = q[0].real
-    fit = roger_fit(K, q, POLES)
+    fit = roger_fit(K, q, POLES, dissipative=True)
     np.testing.assert_array_equal(fit.matrices[0], q[0].real)
     np.testing.assert_array_equal(fit.matrices[2], fit.matrices[2].T)
+    assert np.linalg.eigvalsh(0.5 * (fit.matrices[1] + fit.matrices[1].T)).max() <= 1e-12 * np.abs(fit.matrices[1]).max()
     relative = np.linalg.norm(fit.at(K[1:]) - q[1:], axis=(1, 2)) / np.linalg.norm(q[1:], axis=(1, 2))
     assert fit.error == pytest.approx(relative.max(), rel=1e-12)
 

@@ -50,5 +50,7 @@ def lattice_tables(lattice: WingLattice, mach: float, frequencies: tuple[float, 
 def lattice_fit(lattice: WingLattice, mach: float, frequencies: tuple[float, ...] = REDUCED_FREQUENCIES,
                 lags: int = LAGS) -> RationalFit:
     """Roger's fit (:func:`dpflutter.aero.rational.roger_fit`) of :func:`lattice_tables`, poles
-    :func:`~dpflutter.aero.rational.lag_poles` of the highest sampled frequency."""
-    return roger_fit(np.asarray(frequencies), lattice_tables(lattice, mach, frequencies), lag_poles(max(frequencies), lags))
+    :func:`~dpflutter.aero.rational.lag_poles` of the highest sampled frequency, its damping term
+    dissipative (a force of the air)."""
+    return roger_fit(np.asarray(frequencies), lattice_tables(lattice, mach, frequencies), lag_poles(max(frequencies), lags),
+                     dissipative=True)

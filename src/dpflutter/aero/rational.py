@@ -47,14 +47,32 @@ def lag_poles(k_max: float, count: int) -> tuple[float, ...]:
     return tuple(float(k_max * (l / count) ** 2) for l in range(1, count + 1))
 
 
-def roger_fit(k: np.ndarray, q: np.ndarray, poles: tuple[float, ...]) -> RationalFit:
+def dissipative_part(a1: np.ndarray) -> np.ndarray:
+    """A1 with the positive eigenvalues of its symmetric part removed (set to 0).
+
+    At low airspeed (k -> infinity at any frequency) the air's force on a motion is -q (b/U) A1 p u
+    to first order in U: its work on any motion is u^T sym(A1) u times a positive factor, and air
+    at rest cannot feed energy into a vibrating wing, so sym(A1) must be negative semi-definite.
+    The lattice's own Im Q(i k) / k meets this only to a few per cent (the spline's steps between
+    volumes: 0.035 against -5.4 on the Goland wing at k = 2), and a fit can miss it more; a mode of
+    such a pattern would grow from 0+ m/s.
+    """
+    symmetric = 0.5 * (a1 + a1.T)
+    values, vectors = np.linalg.eigh(symmetric)
+    excess = np.clip(values, 0.0, None)
+    return a1 - (vectors * excess) @ vectors.T
+
+
+def roger_fit(k: np.ndarray, q: np.ndarray, poles: tuple[float, ...], dissipative: bool = False) -> RationalFit:
     """Fit Q sampled at reduced frequencies k (n,), k[0] = 0, q (n, m, m), with lag poles ``poles``.
 
     Every sample weighs by 1 / ||Q(i k)||_F (the relative error counts, not the growth of Q with
     k). A2 is kept symmetric, as the apparent mass of potential flow is (its kinetic energy is a
     quadratic form of the motion): the symmetric part of Q is fitted with A1, A2 and the lags,
     the skew part with A1 and the lags alone. Without it the fitted mass is skew by 18 % on the
-    P2006T and makes a conservative system grow at zero airspeed.
+    P2006T and makes a conservative system grow at zero airspeed. ``dissipative``: Q is the
+    air's force on a motion: A1 is then made dissipative (:func:`dissipative_part`) and A2 and the
+    lag matrices fitted again with it fixed.
     """
     k = np.asarray(k, dtype=float)
     if k[0] != 0.0 or np.any(np.diff(k) <= 0.0):
@@ -64,12 +82,21 @@ def roger_fit(k: np.ndarray, q: np.ndarray, poles: tuple[float, ...]) -> Rationa
     basis = _basis(k[1:], poles)[:, 1:] * weight[:, None]  # A0 is fixed
     rest = (q[1:] - steady[None]) * weight[:, None, None]
     size = rest.shape[1:]
-    coefficients = np.zeros((basis.shape[1],) + size)
-    for part, sign, columns in ((0.5, 1.0, slice(None)), (0.5, -1.0, np.r_[0, 2 : basis.shape[1]])):
-        target = (part * (rest + sign * np.swapaxes(rest, 1, 2))).reshape(k.size - 1, -1)
-        design = np.concatenate([basis[:, columns].real, basis[:, columns].imag])
-        solved = np.linalg.lstsq(design, np.concatenate([target.real, target.imag]), rcond=None)[0]
-        coefficients[columns] += solved.reshape(-1, *size)
+    count = basis.shape[1]
+
+    def solve(rest: np.ndarray, columns: list[int]) -> np.ndarray:  # coefficients of ``columns``, the others 0
+        out = np.zeros((count,) + size)
+        for part, sign, kept in ((0.5, 1.0, columns), (0.5, -1.0, [c for c in columns if c != 1])):  # A2 (column 1) symmetric
+            target = (part * (rest + sign * np.swapaxes(rest, 1, 2))).reshape(k.size - 1, -1)
+            design = np.concatenate([basis[:, kept].real, basis[:, kept].imag])
+            out[kept] += np.linalg.lstsq(design, np.concatenate([target.real, target.imag]), rcond=None)[0].reshape(-1, *size)
+        return out
+
+    coefficients = solve(rest, list(range(count)))
+    if dissipative:  # A1 made dissipative, then A2 and the lags fitted again to what is left
+        damping = dissipative_part(coefficients[0])
+        coefficients = solve(rest - basis[:, 0, None, None] * damping[None], list(range(1, count)))
+        coefficients[0] = damping
     matrices = np.concatenate([steady[None], coefficients])
     fitted = np.einsum("nt,tij->nij", _basis(k[1:], poles), matrices)
     error = float(np.max(np.linalg.norm(fitted - q[1:], axis=(1, 2)) * weight))
