@@ -84,7 +84,7 @@ def test_goland_wing_flutters_as_sharpys_uvlm():
     (Goland's and SHARPy's flutter modes, 69-70 rad/s). So that the test takes seconds, the beam
     has 5 elements (its first three modes within 0.3 % of 10 elements') and the lattice 2 x 8
     panels a volume (176 a half): 166.8 m/s, 69.9 rad/s. The default lattice on the 10-element
-    wing gives 168.4 m/s, 69.8 rad/s, and its convergence is in docs/validation.md
+    wing gives 168.5 m/s, 69.7 rad/s, and its convergence is in docs/validation.md
     (benchmarks/doublet_lattice.py)."""
     data = dpflutter.load_model("tests/data/goland_sharpy.yaml").model_dump()
     data["wing"].update({"elements": 5, "lattice": {"spanwise": 2, "chordwise": 8}})
