@@ -36,7 +36,10 @@ wing:
     offset_up: 0.0
   structural_damping: 0.0
   lift_curve_slope: 6.283185307179586
-  aerodynamic_model: modified-strip
+  # strip theory: with Yates' published modified strip (collocation c_la/2pi semi-chords behind the
+  # aerodynamic centre) this variant's 19.7 Hz mode is damped negatively from 0+ m/s (c.g. 21 % chord
+  # aft of the elastic axis), which is the method's, not the at-rest artefact this model is kept for
+  aerodynamic_model: strip
   point_masses: []
 propellers: []
 analysis:
