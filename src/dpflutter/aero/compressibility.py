@@ -30,6 +30,13 @@ import numpy as np
 MODIFIED_STRIP_NODES = 6
 
 
+#: Lagrange nodes of the doublet lattice's interpolation in beta: each costs one set of lattice
+#: tables. Between the nodes the steady aerodynamic matrix of the P2006T differs from a lattice
+#: solved at the exact Mach number by 5e-4 of its largest entry for a speed range up to Mach 0.91
+#: (2 nodes: 4e-2, 3: 4e-3, 5: 7e-5; tests/coupling/test_doublet_lattice_system.py).
+LATTICE_NODES = 4
+
+
 def beta(mach: np.ndarray | float) -> np.ndarray:
     """Prandtl-Glauert factor sqrt(1 - M^2); M must be below 1."""
     return np.sqrt(1.0 - np.asarray(mach, dtype=float) ** 2)

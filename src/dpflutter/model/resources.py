@@ -5,7 +5,7 @@ tracking grid, the upper half of the spectrum with its eigenvectors (``solve.tra
 c = n_b + n_lag roots of N entries each) and the tracked modes' eigenvectors (m of N), and solves
 the state matrices in batches of ``chunk`` speeds (``np.linalg.eig`` on a (chunk, N, N) stack):
 
-    N = 2 n_b + n_lag,   c = n_b + n_lag,   n_lag = 4 E,
+    N = 2 n_b + n_lag,   c = n_b + n_lag,   n_lag = 4 E (doublet lattice: 4 LAGS E),
     bytes = 16 (s + 1) N (c + m + 1) + 40 chunk N^2,
 
 16 bytes a complex entry (the all-roots row is the "+ 1"; 40 = the real stack, 8, plus the complex
@@ -20,7 +20,8 @@ speeds, at most ``MIN_TRACKING`` = 101 uniform speeds filling below and between 
 Measured (``benchmarks/memory_peaks.py``: peak resident set of one ``analyze`` less the process
 before it) against this estimate: table in docs/reliability.md; within 1.5 x on every case, from
 the example (5 elements, 146 speeds) to 100,000 speeds. ``tests/reliability/test_memory_estimate.py``
-checks the formula against the recorded peaks.
+checks the formula against the recorded peaks. With the doublet lattice, the estimate is at least
+what PanelAero's kernel holds while the tables are computed (:func:`lattice_memory`).
 
 A model is refused when the estimate exceeds :data:`MEMORY_FRACTION` of the memory available
 now (``MemAvailable``, or a lower cgroup limit). Half leaves room for the rest of the process,
@@ -32,6 +33,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from dpflutter.aero.lattice_tables import LAGS
+
 #: Share of the available memory one analysis may plan to use.
 MEMORY_FRACTION = 0.5
 GIB = 1024.0**3
@@ -42,10 +45,28 @@ MIN_TRACKING = 101
 
 
 def state_size(model, modes: int | None = None) -> int:
-    """Dimension N of the state matrix on a basis of ``modes`` structural modes (None: full order)."""
+    """Dimension N of the state matrix on a basis of ``modes`` structural modes (None: full order):
+    the structural coordinates and their rates, and the lag states (Wagner: 2 per strip, 4 per
+    element; the doublet lattice: LAGS per plunge and per twist of every free node, 4 LAGS per element)."""
     from dpflutter.model.schema import structural_dofs
 
-    return 2 * (structural_dofs(model) if modes is None else modes) + 4 * model.wing.elements
+    lags = 4 * LAGS if model.wing.aerodynamic_model == "doublet-lattice" else 4
+    return 2 * (structural_dofs(model) if modes is None else modes) + lags * model.wing.elements
+
+
+#: Complex (N, N) arrays PanelAero's doublet-lattice kernel holds at its peak for N panels
+#: (measured with tracemalloc: 29-31 for 64-192 panels).
+LATTICE_ARRAYS = 32
+
+
+def lattice_memory(model) -> float:
+    """Bytes of the doublet lattice's kernel while its tables are computed (0 for strip theory):
+    LATTICE_ARRAYS complex arrays of the panels (both halves) squared."""
+    wing = model.wing
+    if wing.aerodynamic_model != "doublet-lattice":
+        return 0.0
+    panels = 2 * (2 * wing.elements + 1) * wing.lattice.spanwise * wing.lattice.chordwise
+    return LATTICE_ARRAYS * 16.0 * panels**2
 
 
 def basis_modes(model) -> int:
@@ -74,7 +95,7 @@ def memory_estimate(model) -> float:
     n = state_size(model, modes)
     kept = n - modes + model.analysis.tracked_modes + 1
     speeds = model.flight.speed_points + MIN_TRACKING + 1
-    return 16.0 * speeds * n * kept + 40.0 * chunk_size(n) * n * n
+    return max(16.0 * speeds * n * kept + 40.0 * chunk_size(n) * n * n, lattice_memory(model))
 
 
 def available_memory() -> float | None:
@@ -122,7 +143,7 @@ def memory_problem(model, available: float | None = None) -> str | None:
         f"(state matrix N = {state_size(model, modes)} on {modes} structural modes for {elements} elements "
         f"and {props} propellers, {model.flight.speed_points} speeds), more than {MEMORY_FRACTION:.0%} of the "
         f"{available / GIB:.1f} GiB available (limit {MEMORY_FRACTION * available / GIB:.1f} GiB); use fewer "
-        "speed_points or elements (docs/reliability.md)"
+        f"speed_points or elements{' or a smaller wing.lattice' if lattice_memory(model) else ''} (docs/reliability.md)"
     )
 
 
