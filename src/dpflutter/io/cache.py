@@ -17,6 +17,7 @@ from typing import Callable
 
 import numpy as np
 
+from dpflutter.errors import OutputError
 from dpflutter.io.atomic import atomic_path
 
 
@@ -43,6 +44,6 @@ def cached(kind: str, key: tuple, compute: Callable[[], dict[str, np.ndarray]]) 
         with atomic_path(path) as tmp:
             with open(tmp, "wb") as out:  # atomic-ok: atomic_path's temporary file
                 np.savez(out, **arrays)  # atomic-ok: into atomic_path's temporary file
-    except OSError:
+    except (OSError, OutputError):  # a cache that cannot be written is no error: the tables are computed again
         pass
     return arrays
