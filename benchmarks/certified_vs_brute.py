@@ -90,10 +90,12 @@ def main() -> None:
     parser.add_argument("--count", type=int, default=100)
     parser.add_argument("--step", type=float, default=0.25, help="m/s, the brute-force grid")
     parser.add_argument("--out", type=Path, default=Path("certified_vs_brute"))
+    parser.add_argument("--family", choices=FAMILIES, default=None, help="every variant of this family (default: drawn)")
     args = parser.parse_args()
     tally = {f: {"compared": 0, "refused": 0, "non-conservative": 0, "below": 0, "seconds": 0.0} for f in FAMILIES}
     for i, _, data, rng in variants(args.seed, args.count):
         family = FAMILIES[int(rng.integers(len(FAMILIES)))]
+        family = args.family or family
         try:
             model = dpflutter.Model.model_validate(family_variant(family, data, rng))
         except ValueError:  # pydantic's ValidationError: a variant outside the schema's ranges
