@@ -120,3 +120,14 @@ def test_random_variants_are_never_less_safe_than_brute_force(family):
         if compared == 2:
             break
     assert compared == 2
+
+
+@pytest.mark.xfail(strict=True, reason="known non-conservative case, not yet explained: see docs/reliability.md")
+def test_the_onset_near_a_coalescence_that_the_search_still_misses():
+    # benchmarks/certified_vs_brute.py --seed 4 --family hump, variant 24 (a rescaled fixture whose
+    # divergence, recovery and 0.09 Hz flutter lie in one coarse interval): brute force 145.86 m/s,
+    # the default path 152.51 m/s, at full order too. strict: the day the search finds it, this fails
+    # and the case becomes an ordinary regression test.
+    model = dpflutter.load_model(DATA / "certified" / "missed_onset_near_coalescence.yaml")
+    answer, truth = compare(model, 1.0)
+    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
