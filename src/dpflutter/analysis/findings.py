@@ -14,11 +14,11 @@ RESOLUTION_WARNING = 1e-3
 
 
 def findings(
-    problem: Problem, crossings: list[Crossing], speeds: np.ndarray, names: list[str], certified: Certified | None = None,
+    problem: Problem, crossings: list[Crossing], speeds: np.ndarray, certified: Certified | None = None,
 ) -> tuple[list[Crossing], list[str]]:
     """Every crossing from 0 m/s (sorted by speed) and the warnings.
 
-    speeds: the requested sweep speeds (m/s); names: the tracked modes' names; certified: the
+    speeds: the requested sweep speeds (m/s); certified: the
     certified search's result, whose growth beyond the frequency limit is warned about when it
     comes below the critical speed. An onset at 0 m/s is an instability without airflow: no
     aerodynamic energy input, so the structure's own (statically unstable, or an artefact).

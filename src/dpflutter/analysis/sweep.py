@@ -79,7 +79,7 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
 
     certified = problem.certified.get(float(speeds[-1]))
     if certified is None:
-        _, coarse, _, certified = first_onsets(problem.matrix, grid, start.roots, start.vectors,
+        *_, certified = first_onsets(problem.matrix, grid, start.roots, start.vectors,
                                                model.analysis.speed_tolerance, problem.frequency_limit,
                                                solved=problem.solved_spectra)
     reused = dict(problem.solved_spectra)  # a fast search's, taken: not kept with the result (result.problem)
@@ -123,7 +123,7 @@ def result(problem: Problem, speeds: np.ndarray, roots: np.ndarray, found: list,
     start = problem.start
     modes = [problem.participation(start.vectors[:, k], start.left_of(k)) for k in range(start.roots.size)] if name_modes else []
     names = [p.name for p in modes] if name_modes else [f"mode {k + 1}" for k in range(start.roots.size)]
-    crossings, warnings = findings(problem, found, speeds, names, certified)
+    crossings, warnings = findings(problem, found, speeds, certified)
     return FlutterResult(
         name=model.name,
         case=problem.case,

@@ -190,11 +190,6 @@ class Certified:
     outside: Outside | None
     evaluated: dict[float, Snapshot]
 
-    @property
-    def first(self) -> Onset | None:
-        found = [o for o in (self.flutter, self.divergence) if o is not None]
-        return min(found, key=lambda o: o.speed) if found else None
-
 
 class CertifiedSearch:
     """The certified first onsets of ``matrix`` over ``grid`` (m/s, ascending, from 0).
