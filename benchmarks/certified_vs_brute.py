@@ -71,9 +71,14 @@ def family_variant(family: str, data: dict, rng: np.random.Generator) -> dict:
 
 
 def compare(model, step: float) -> tuple[float | None, float | None]:
-    """(default critical speed, brute-force lowest onset), m/s."""
+    """(default critical speed, brute-force lowest onset), m/s. The brute force sweeps up to the
+    answer plus the tolerance only (up to the top speed without one): above it, no onset could make
+    the answer non-conservative, and a truth of None then means none below that."""
     answer = dpflutter.critical_speeds(model)["critical_speed"]
-    truth = lowest_onset(Problem(model, "coupled", None), model.flight.speed_range[1], step)
+    top = model.flight.speed_range[1]
+    if answer is not None:
+        top = min(top, answer + model.analysis.speed_tolerance)
+    truth = lowest_onset(Problem(model, "coupled", None), top, step)
     return answer, truth
 
 

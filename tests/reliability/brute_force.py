@@ -18,10 +18,21 @@ from dpflutter.analysis import Problem
 from dpflutter.solve.rounding import rounding_errors
 
 
+#: Speeds per batched solve (memory: CHUNK x N^2).
+CHUNK = 16
+
+
 def growing(matrix, speeds: np.ndarray, limit: float) -> np.ndarray:
-    """Whether any root grows (within the frequency limit, rad/s) at each of ``speeds`` (m/s)."""
+    """Whether any root grows (within the frequency limit, rad/s) at each of ``speeds`` (m/s).
+
+    A root grows when Re s > e >= 0, so a speed where every eigenvalue (without vectors, the
+    cheaper solve) has Re s <= 0 has none; only the others are solved with vectors and errors."""
     out = np.zeros(speeds.size, dtype=bool)
-    for k, a in enumerate(matrix.at(speeds)):
+    a_all = matrix.at(speeds)
+    values = np.linalg.eigvals(a_all)
+    screened = np.any((values.real > 0) & (np.abs(values.imag) <= limit), axis=1)
+    for k in np.flatnonzero(screened):
+        a = a_all[k]
         values, right = np.linalg.eig(a)
         errors = rounding_errors(a, right, np.linalg.inv(right))
         inside = np.abs(values.imag) <= limit
@@ -34,10 +45,13 @@ def lowest_onset(problem: Problem, top: float, step: float, precision: float = 1
     grid of ``step`` m/s bisected to ``precision`` m/s (the upper end of the last bracket), or None."""
     matrix, limit = problem.full_matrix, problem.frequency_limit
     speeds = np.linspace(0.0, top, int(np.ceil(top / step)) + 1)
-    grows = growing(matrix, speeds, limit)
-    if not grows.any():
+    for start in range(0, speeds.size, CHUNK):
+        grows = growing(matrix, speeds[start : start + CHUNK], limit)
+        if grows.any():
+            break
+    else:
         return None
-    k = int(np.argmax(grows))
+    k = start + int(np.argmax(grows))
     if k == 0:
         return 0.0
     lo, hi = float(speeds[k - 1]), float(speeds[k])

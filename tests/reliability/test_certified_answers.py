@@ -122,12 +122,11 @@ def test_random_variants_are_never_less_safe_than_brute_force(family):
     assert compared == 2
 
 
-@pytest.mark.xfail(strict=True, reason="known non-conservative case, not yet explained: see docs/reliability.md")
-def test_the_onset_near_a_coalescence_that_the_search_still_misses():
-    # benchmarks/certified_vs_brute.py --seed 4 --family hump, variant 24 (a rescaled fixture whose
-    # divergence, recovery and 0.09 Hz flutter lie in one coarse interval): brute force 145.86 m/s,
-    # the default path 152.51 m/s, at full order too. strict: the day the search finds it, this fails
-    # and the case becomes an ordinary regression test.
-    model = dpflutter.load_model(DATA / "certified" / "missed_onset_near_coalescence.yaml")
+def test_a_pair_that_diverges_between_two_complex_ends_is_found():
+    # benchmarks/certified_vs_brute.py --seed 4 --family hump, variant 24 (a rescaled fixture): a
+    # conjugate pair meets the real axis at 143.6 m/s, one real root diverges at 145.86 m/s and the
+    # pair parts again at 152.5 m/s, all inside the coarse interval 142-162 m/s where the pair is
+    # complex and stable at both ends. Brute force 145.86 m/s; the search once answered 152.51 m/s.
+    model = dpflutter.load_model(DATA / "certified" / "pair_diverges_between_complex_ends.yaml")
     answer, truth = compare(model, 1.0)
     assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)

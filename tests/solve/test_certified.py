@@ -49,6 +49,23 @@ def test_a_hump_between_evaluated_speeds_is_bounded_and_found():
     assert found.flutter.frequency_hz == pytest.approx(omega / (2 * np.pi), rel=1e-6)
 
 
+def test_a_pair_that_meets_the_real_axis_and_diverges_inside_one_interval_is_found():
+    # x'' + 2 x' + q (U - 45)(U - 47) x = 0, q = 0.1: roots -1 +- sqrt(1 - k(U)). A stable complex
+    # pair at 40 and 60 m/s (Re s = -1 at both ends, slope 0), real from 44.8 to 47.2 m/s, and one
+    # real root positive from 45 to 47 m/s (k < 0): divergence at 45 m/s. Im s has a square-root
+    # branch where the pair meets the axis; (Im s)^2 = k - 1 is a parabola and is bounded exactly.
+    q = 0.1
+    s = SecondOrderSystem(np.eye(1), 0, ["x"])
+    s.add(Power(0), stiffness=np.array([[q * 45.0 * 47.0]]), damping=np.array([[2.0]]))
+    s.add(Power(1), stiffness=np.array([[-q * 92.0]]))
+    s.add(Power(2), stiffness=np.array([[q]]))
+    search = CertifiedSearch(s.state_matrix(), np.arange(0.0, 201.0, 20.0), TOLERANCE)
+    assert abs(search.first("divergence").speed - 45.0) <= TOLERANCE  # the divergence search alone
+    found = search.run()
+    assert found.flutter is None
+    assert abs(found.divergence.speed - 45.0) <= TOLERANCE
+
+
 def test_a_root_above_the_frequency_limit_is_outside_the_model():
     # x'' + (c0 - c1 U) x' + k x = 0 at 100 rad/s flutters at 100 m/s; with a limit of 50 rad/s it
     # is not an onset, and its growth is reported as outside the model.

@@ -45,6 +45,8 @@ CURVATURE_SAFETY = 2.0
 #: Speeds per batched eigen solve (memory: chunk x N^2 complex numbers).
 CHUNK = 32
 KINDS = ("flutter", "divergence")
+#: Any root that grows, of either kind: the critical speed's own search.
+ANY = "any"
 
 
 @dataclass(frozen=True)
@@ -65,8 +67,8 @@ class Snapshot:
     errors: np.ndarray
 
     def growing(self, kind: str, limit: float) -> np.ndarray:
-        """Mask (N,) of the roots of ``kind`` ('flutter': complex, upper half; 'divergence': real)
-        that grow beyond their error, at or below the frequency ``limit`` (rad/s)."""
+        """Mask (N,) of the roots of ``kind`` ('flutter': complex, upper half; 'divergence': real;
+        'any': either) that grow beyond their error, at or below the frequency ``limit`` (rad/s)."""
         return self.of_kind(kind, limit) & (self.values.real > self.errors)
 
     def of_kind(self, kind: str, limit: float) -> np.ndarray:
@@ -74,14 +76,24 @@ class Snapshot:
         real = self.real
         if kind == "divergence":
             return real
-        return ~real & (self.values.imag > 0) & (self.values.imag <= limit)
+        flutter = ~real & (self.values.imag > 0) & (self.values.imag <= limit)
+        return flutter | real if kind == ANY else flutter
+
+    def kind_of(self, i: int) -> str:
+        """'divergence' for a real root i, else 'flutter'."""
+        return "divergence" if self.real[i] else "flutter"
+
+    @cached_property
+    def real_tolerance(self) -> np.ndarray:
+        """The |Im s| (1/s) below which each root cannot be told from real (:attr:`real`)."""
+        e = self.errors
+        return np.sqrt(e * np.abs(self.values)) + e
 
     @cached_property
     def real(self) -> np.ndarray:
         """Roots that cannot be told from real: |Im| <= sqrt(e |s|) + e, e the root's error (a real
         double root splits into +-sqrt(e |s|) i under a perturbation e)."""
-        e = self.errors
-        return np.abs(self.values.imag) <= np.sqrt(e * np.abs(self.values)) + e
+        return np.abs(self.values.imag) <= self.real_tolerance
 
     @cached_property
     def upper(self) -> np.ndarray:
@@ -220,8 +232,18 @@ class CertifiedSearch:
         return self.evaluated[speed]
 
     def run(self) -> Certified:
-        """Both kinds' first onsets, and the lowest growth beyond the frequency limit."""
+        """Both kinds' first onsets, and the lowest growth beyond the frequency limit.
+
+        The first growth of any root is searched first, on its own: it is the critical speed,
+        whatever the kinds do inside an interval (a conjugate pair that meets the real axis and
+        diverges before it parts again is complex at both ends). It is then the first onset of its
+        root's kind, unless that kind's own search found one lower."""
+        first = self.first(ANY)
         onsets = {kind: self.first(kind) for kind in KINDS}
+        if first is not None:
+            own = onsets[first.kind]
+            if own is None or own.speed > first.speed:
+                onsets[first.kind] = first
         return Certified(onsets["flutter"], onsets["divergence"], self.outside(), self.evaluated)
 
     def first(self, kind: str) -> Onset | None:
@@ -258,19 +280,19 @@ class CertifiedSearch:
         caller bisects."""
         a, b = self.at(u0), self.at(u1)
         growing = np.flatnonzero(b.growing(kind, self.limit))
-        bounds = self.bounds(kind, u0, u1)
+        bounds = self.bounds(u0, u1).of(kind)
         at = np.flatnonzero(np.isin(bounds.right, growing))
         h = u1 - u0
         rising = np.minimum(bounds.slopes0[at], bounds.slopes1[at]) - bounds.curvature[at] * h
         if (at.size != growing.size or not a.of_kind(kind, self.limit)[bounds.left[at]].all() or np.any(rising <= 0)
                 or np.any(np.delete(bounds.paired, at) > 0) or np.any(bounds.lone > 0)):
             return None
-        found = [self._crossing(kind, a, b, bounds.left[m], bounds.right[m], bounds.threshold[m]) for m in at]
+        found = [self._crossing(a, b, bounds.left[m], bounds.right[m], bounds.threshold[m]) for m in at]
         if any(f is None for f in found):
             return None
         return min(found, key=lambda onset: onset.speed)
 
-    def _crossing(self, kind: str, a: Snapshot, b: Snapshot, i: int, j: int, threshold: float) -> Onset | None:
+    def _crossing(self, a: Snapshot, b: Snapshot, i: int, j: int, threshold: float) -> Onset | None:
         """Where root i of ``a`` (root j of ``b``) crosses zero damping, by Brent's method on its
         damping followed by inverse iteration (one LU a speed); None where inverse iteration loses it."""
         u0, u1 = a.speed, b.speed
@@ -294,24 +316,24 @@ class CertifiedSearch:
         if pair is None:
             return None
         half = 0.5 * self.tolerance
-        return Onset(kind, (max(u0, speed - half), min(u1, speed + half)), complex(pair[0]), pair[1], pair[2])
+        return Onset(b.kind_of(j), (max(u0, speed - half), min(u1, speed + half)), complex(pair[0]), pair[1], pair[2])
 
     def _onset(self, kind: str, u0: float, u1: float) -> Onset:
         end = self.at(u1)
         growing = np.flatnonzero(end.growing(kind, self.limit))
         i = growing[np.argmax(end.values.real[growing] / np.abs(end.values[growing]))]
         right = end.right[:, i] / np.linalg.norm(end.right[:, i])
-        return Onset(kind, (u0, u1), complex(end.values[i]), right, end.unit_left(i))
+        return Onset(end.kind_of(i), (u0, u1), complex(end.values[i]), right, end.unit_left(i))
 
     def suspect(self, kind: str, u0: float, u1: float) -> bool:
         """Whether a root of ``kind`` may grow somewhere inside (u0, u1) by the damping bound."""
-        return self.bounds(kind, u0, u1).any()
+        return self.bounds(u0, u1).of(kind).any()
 
-    def bounds(self, kind: str, u0: float, u1: float) -> "Bounds":
-        """The damping bounds of ``kind`` over (u0, u1), computed once per interval."""
-        key = (kind, u0, u1)
+    def bounds(self, u0: float, u1: float) -> "Bounds":
+        """The damping bounds over (u0, u1), computed once per interval."""
+        key = (u0, u1)
         if key not in self._bounds:
-            self._bounds[key] = Bounds(self.at(u0), self.at(u1), kind, self.limit)
+            self._bounds[key] = Bounds(self.at(u0), self.at(u1), self.limit)
         return self._bounds[key]
 
     def outside(self) -> Outside | None:
@@ -359,43 +381,97 @@ def _greedy(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 class Bounds:
-    """For each root of ``kind`` at either end of the interval a.speed..b.speed: the most its
-    damping Re s can exceed its growth threshold inside the interval (1/s; > 0: it may grow there).
+    """For each root at either end of the interval a.speed..b.speed: the most its damping Re s can
+    exceed its growth threshold inside the interval (1/s; > 0: it may grow there), and of which
+    kinds it may be there; :meth:`of` selects one kind.
 
     Matched roots (:func:`match`; ``left``, ``right``: their indices at a and b) are bounded by the
-    two one-sided quadratic bounds of the module docstring (``paired``, with their ``threshold``,
-    end slopes of the damping and curvature bound K); a root left unmatched (a pair meeting or
-    leaving the real axis inside) by its own end's bound alone, over the whole interval (``lone``).
-    A defective root (infinite slope) is unbounded.
+    two one-sided quadratic bounds of the module docstring (``growth``, with their ``threshold``,
+    end slopes of the damping and curvature bound K). A conjugate pair may also meet the real axis
+    inside and part into two real roots m +- sqrt(-q): q = (Im s)^2 is smooth through the meeting
+    point (it is -(s1 - s2)^2 / 4, where Im s has a square-root branch), so its lower bound q_min by
+    the same quadratic bound says whether it can, and the real roots' damping is then at most the
+    pair's bound plus sqrt(-q_min) (``split``). A root left unmatched (a pair meeting or leaving the
+    real axis between the snapshots' roots) is bounded by its own end's bound alone, over the whole
+    interval (``lone``). A defective root (infinite slope) is unbounded.
     """
 
-    def __init__(self, a: Snapshot, b: Snapshot, kind: str, limit: float):
+    def __init__(self, a: Snapshot, b: Snapshot, limit: float):
+        self.a, self.b, self.limit = a, b, limit
         h = b.speed - a.speed
-        i, j = match(a, b)
-        relevant = a.of_kind(kind, limit)[i] | b.of_kind(kind, limit)[j]
-        self.left, self.right = i, j = i[relevant], j[relevant]
-        r0, r1 = a.values.real[i], b.values.real[j]
-        secant = (r1 - r0) / h
+        self.left, self.right = i, j = match(a, b)
+        s0, s1 = a.values[i], b.values[j]
+        secant = (s1 - s0) / h
         # the slopes of a degenerate root (NaN) are taken as the secant's
-        self.slopes0 = d0 = np.where(np.isnan(a.slopes.real[i]), secant, a.slopes.real[i])
-        self.slopes1 = d1 = np.where(np.isnan(b.slopes.real[j]), secant, b.slopes.real[j])
-        # curvature of the cubic Hermite interpolant at both ends, and of the root itself
-        hermite0 = (6 * secant - 4 * d0 - 2 * d1) / h
-        hermite1 = (-6 * secant + 2 * d0 + 4 * d1) / h
-        self.curvature = k = CURVATURE_SAFETY * np.max(
-            np.abs([a.curvatures.real[i], b.curvatures.real[j], hermite0, hermite1]), axis=0)
+        d0 = np.where(np.isnan(a.slopes[i]), secant, a.slopes[i])
+        d1 = np.where(np.isnan(b.slopes[j]), secant, b.slopes[j])
+        c0, c1 = a.curvatures[i], b.curvatures[j]
+        self.slopes0, self.slopes1 = d0.real, d1.real
+        upper, self.curvature = _upper_bound(s0.real, s1.real, d0.real, d1.real, c0.real, c1.real, h)
         self.threshold = np.maximum(a.errors[i], b.errors[j])
-        self.paired = _finite(_two_sided(r0, r1, d0, d1, k, h) - self.threshold)
-        lone = []
-        for s, used in ((a, i), (b, j)):
-            alone = s.of_kind(kind, limit).copy()
+        self.growth = _finite(upper - self.threshold)
+        # q = (Im s)^2, its slope 2 Im Im' and curvature 2 (Im'^2 + Im Im''): the least q inside
+        q_min = -_upper_bound(-s0.imag**2, -s1.imag**2, -2 * s0.imag * d0.imag, -2 * s1.imag * d1.imag,
+                              -2 * (d0.imag**2 + s0.imag * c0.imag), -2 * (d1.imag**2 + s1.imag * c1.imag), h)[0]
+        q_min = np.where(np.isnan(q_min), -np.inf, q_min)
+        tolerance = np.maximum(a.real_tolerance[i], b.real_tolerance[j])
+        self.meets_axis = ~a.real[i] & ~b.real[j] & (q_min <= tolerance**2)
+        self.split = self.growth + np.sqrt(np.maximum(0.0, -q_min))
+        self.in_range = q_min <= limit**2  # its frequency may fall within the limit inside
+        self.lone = {}
+        for end, s, used in (("a", a, i), ("b", b, j)):
+            alone = s.upper.copy()
             alone[used] = False
-            lone.append(_one_sided(s, np.flatnonzero(alone), h))
-        self.lone = _finite(np.concatenate(lone))
+            index = np.flatnonzero(alone)
+            self.lone[end] = (s, index, _finite(_one_sided(s, index, h)))
+
+    def of(self, kind: str) -> "KindBounds":
+        """The bounds of the roots that may be of ``kind`` inside the interval."""
+        a, b, i, j, limit = self.a, self.b, self.left, self.right, self.limit
+        at_ends = a.of_kind(kind, limit)[i] | b.of_kind(kind, limit)[j]
+        complex_inside = ~a.real[i] & ~b.real[j] & self.in_range
+        if kind == "divergence":
+            relevant, growth = at_ends | self.meets_axis, np.where(self.meets_axis, self.split, self.growth)
+        elif kind == "flutter":
+            relevant, growth = at_ends | complex_inside, self.growth
+        else:
+            relevant = at_ends | complex_inside | self.meets_axis
+            growth = np.where(self.meets_axis, self.split, self.growth)
+        lone = [bound[s.of_kind(kind, limit)[index]] for s, index, bound in self.lone.values()]
+        return KindBounds(i[relevant], j[relevant], self.slopes0[relevant], self.slopes1[relevant],
+                          self.curvature[relevant], self.threshold[relevant], growth[relevant],
+                          np.concatenate(lone))
+
+
+@dataclass(frozen=True)
+class KindBounds:
+    """:class:`Bounds` of the roots that may be of one kind inside an interval: matched roots'
+    indices at both ends, end slopes of the damping (1/s per m/s), curvature bound K, growth
+    threshold (1/s) and bound above it (``paired``), and the unmatched roots' bounds (``lone``)."""
+
+    left: np.ndarray
+    right: np.ndarray
+    slopes0: np.ndarray
+    slopes1: np.ndarray
+    curvature: np.ndarray
+    threshold: np.ndarray
+    paired: np.ndarray
+    lone: np.ndarray
 
     def any(self) -> bool:
         """Whether any root may grow inside."""
         return bool(np.any(self.paired > 0) or np.any(self.lone > 0))
+
+
+def _upper_bound(v0, v1, d0, d1, c0, c1, h) -> tuple[np.ndarray, np.ndarray]:
+    """The most a function with end values v, slopes d and curvatures c can reach over an interval h,
+    and its curvature bound K: CURVATURE_SAFETY times the largest of the end curvatures and of the
+    cubic Hermite interpolant's through the end values and slopes."""
+    secant = (v1 - v0) / h
+    hermite0 = (6 * secant - 4 * d0 - 2 * d1) / h
+    hermite1 = (-6 * secant + 2 * d0 + 4 * d1) / h
+    k = CURVATURE_SAFETY * np.max(np.abs([c0, c1, hermite0, hermite1]), axis=0)
+    return _two_sided(v0, v1, d0, d1, k, h), k
 
 
 def _finite(bounds: np.ndarray) -> np.ndarray:

@@ -1,5 +1,5 @@
-# benchmarks/certified_vs_brute.py --seed 4 --family hump, variant 24: the default answer (152.51 m/s flutter,
-# also at full order) is 6.7 m/s above the brute-force onset at 145.86 m/s. A known non-conservative case.
+# benchmarks/certified_vs_brute.py --seed 4 --family hump, variant 24: a conjugate pair meets the real axis,
+# diverges (brute force 145.86 m/s) and parts again inside one coarse interval where it is complex at both ends.
 name: 'fast-search regression (w1_01250_p2006t): divergence 148.8, recovery 150.9
   and a 0.09 Hz flutter at 151.3 m/s in one coarse interval'
 flight:
