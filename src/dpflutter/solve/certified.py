@@ -18,6 +18,10 @@ which the curvature grows beyond that (a hump far narrower than the interval, aw
 ends) is not bounded; that, and humps narrower than the speed tolerance, is what the count does
 not guarantee.
 
+A conjugate pair complex at both ends may meet the real axis inside, diverge and part again:
+(Im s)^2 is smooth through the meeting point and is bounded the same way (:class:`Bounds`). The
+first growth of any root, of either kind, is searched on its own: it is the critical speed.
+
 Rounding: each root has its own error bound, LAPACK's (:func:`rounding_errors`): the backward
 error of the balanced matrix times the root's condition number. A huge stand-in stiffness then
 raises the error of the roots it acts on, not that of the low roots.
@@ -217,6 +221,7 @@ class CertifiedSearch:
         self.grid = np.asarray(grid, dtype=float)
         self.evaluated: dict[float, Snapshot] = dict(known or {})
         self._bounds: dict[tuple, Bounds] = {}
+        self._crossings: dict[tuple, Onset | None] = {}  # each kind's search locates the same crossing
         self._at_many(self.grid)
 
     def _at_many(self, speeds: np.ndarray) -> None:
@@ -287,10 +292,17 @@ class CertifiedSearch:
         if (at.size != growing.size or not a.of_kind(kind, self.limit)[bounds.left[at]].all() or np.any(rising <= 0)
                 or np.any(np.delete(bounds.paired, at) > 0) or np.any(bounds.lone > 0)):
             return None
-        found = [self._crossing(a, b, bounds.left[m], bounds.right[m], bounds.threshold[m]) for m in at]
+        found = [self.crossing(a, b, bounds.left[m], bounds.right[m], bounds.threshold[m]) for m in at]
         if any(f is None for f in found):
             return None
         return min(found, key=lambda onset: onset.speed)
+
+    def crossing(self, a: Snapshot, b: Snapshot, i: int, j: int, threshold: float) -> Onset | None:
+        """:meth:`_crossing`, once per root and interval."""
+        key = (a.speed, b.speed, int(i), int(j))
+        if key not in self._crossings:
+            self._crossings[key] = self._crossing(a, b, i, j, threshold)
+        return self._crossings[key]
 
     def _crossing(self, a: Snapshot, b: Snapshot, i: int, j: int, threshold: float) -> Onset | None:
         """Where root i of ``a`` (root j of ``b``) crosses zero damping, by Brent's method on its
