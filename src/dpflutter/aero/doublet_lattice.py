@@ -27,6 +27,8 @@ dynamic pressure:  Q(k) = T^T diag(A) Qjj(k) (D1 + i k D2).
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -146,17 +148,35 @@ class WingLattice:
 
     def generalised_forces(self, mach: float, frequencies: np.ndarray) -> np.ndarray:
         """Q(k) (len(frequencies), 2 nodes, 2 nodes), N (or N m) per Pa per unit (uz m, ry rad), at
-        PanelAero frequencies k = omega / U (1/m) and Mach ``mach`` (module docstring)."""
+        PanelAero frequencies k = omega / U (1/m) and Mach ``mach`` (module docstring).
+
+        The doublet-lattice kernels of the frequencies (element-wise NumPy, which releases the GIL,
+        and the cost of an empty cache) are evaluated on one thread per core; the inverses, in
+        LAPACK, one after another, so that the tables do not depend on the number of cores."""
         vlm, dlm = _panelaero()
         d1, d2, t = self.splines
         load = t.T * self.right("A")[None, :]
         with np.errstate(all="ignore"):  # PanelAero's kernel divides by zero where it then masks
             steady, _ = vlm.calc_Ajj(_copy(self.aerogrid), mach)
-            out = np.empty((len(frequencies), 2 * self.nodes, 2 * self.nodes), dtype=complex)
-            for i, k in enumerate(frequencies):
-                ajj = steady if k == 0.0 else steady + dlm.calc_Ajj(_copy(self.aerogrid), mach, k)
-                out[i] = load @ self.symmetric(-np.linalg.inv(ajj)) @ (d1 + 1j * k * d2)
+        unsteady = _kernels(dlm, self.aerogrid, mach, [k for k in frequencies if k != 0.0])
+        out = np.empty((len(frequencies), 2 * self.nodes, 2 * self.nodes), dtype=complex)
+        for i, k in enumerate(frequencies):
+            ajj = steady if k == 0.0 else steady + unsteady.pop(0)
+            out[i] = load @ self.symmetric(-np.linalg.inv(ajj)) @ (d1 + 1j * k * d2)
         return out
+
+
+def _kernels(dlm, grid: dict, mach: float, frequencies: list[float]) -> list[np.ndarray]:
+    """PanelAero's unsteady increments of the AIC matrix at each of ``frequencies`` (1/m), in order."""
+    def one(k: float) -> np.ndarray:
+        with np.errstate(all="ignore"):  # per thread: NumPy's error state is thread-local
+            return dlm.calc_Ajj(_copy(grid), mach, k)
+
+    workers = min(len(frequencies), os.cpu_count() or 1)
+    if workers <= 1:
+        return [one(k) for k in frequencies]
+    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dpflutter-lattice") as pool:
+        return list(pool.map(one, frequencies))
 
 
 def _copy(grid: dict) -> dict:
