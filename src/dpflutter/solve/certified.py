@@ -482,7 +482,7 @@ def _upper_bound(v0, v1, d0, d1, c0, c1, h) -> tuple[np.ndarray, np.ndarray]:
     secant = (v1 - v0) / h
     hermite0 = (6 * secant - 4 * d0 - 2 * d1) / h
     hermite1 = (-6 * secant + 2 * d0 + 4 * d1) / h
-    k = CURVATURE_SAFETY * np.max(np.abs([c0, c1, hermite0, hermite1]), axis=0)
+    k = CURVATURE_SAFETY * np.maximum(np.maximum(np.abs(c0), np.abs(c1)), np.maximum(np.abs(hermite0), np.abs(hermite1)))
     return _two_sided(v0, v1, d0, d1, k, h), k
 
 
