@@ -20,6 +20,7 @@ import time
 import warnings
 
 import psutil
+import pytest
 from dask_processes import dask_cluster, stored, wait_for
 
 from dpflutter.studies.store import load_store
@@ -126,6 +127,24 @@ def test_scheduler_killed_mid_study_is_one_line(small_file, tmp_path, subprocess
     assert len(lines) == 1 and "lost the Dask scheduler" in lines[0], lines
     assert "Traceback" not in err.decode() and "not iterable" not in err.decode()
     store_is_intact_and_resumes(small_file, store, subprocess_env)
+
+
+def test_a_scheduler_lost_while_results_are_fetched_is_one_line():
+    # The race the test above meets on a loaded machine: the batch has finished, and the scheduler
+    # dies before its results arrive (Dask raises CommClosedError from the fetch).
+    from distributed.comm.core import CommClosedError
+
+    from dpflutter.studies.execution import ClusterError, _result
+
+    class Finished:
+        def cancelled(self):
+            return False
+
+        def result(self, timeout=None):
+            raise CommClosedError("in <TCP (closed) ConnectionPool.gather>: Stream is closed")
+
+    with pytest.raises(ClusterError, match="lost the Dask scheduler"):
+        _result(Finished(), 1.0)
 
 
 def test_scheduler_without_workers_is_one_line(small_file, tmp_path, subprocess_env):

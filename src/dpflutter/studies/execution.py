@@ -285,6 +285,7 @@ def _result(future, patience: float = PATIENCE) -> list[dict]:
     that worker has died Dask computes them again, which on a failing cluster may never end.
     """
     from distributed import KilledWorker
+    from distributed.comm.core import CommClosedError
 
     if future.cancelled():
         raise ClusterError(f"lost the Dask scheduler: its tasks were cancelled ({_reason(future)})")
@@ -293,6 +294,9 @@ def _result(future, patience: float = PATIENCE) -> list[dict]:
     except TIMEOUTS:
         raise ClusterError(f"the results of a finished batch could not be fetched within {patience:.0f} s "
                            "(the worker holding them died, and Dask could not compute them again)") from None
+    except CommClosedError:  # the scheduler died between the batch finishing and its results' fetch
+        raise ClusterError("lost the Dask scheduler while fetching a finished batch's results "
+                           "(its connection closed)") from None
     except KilledWorker as exc:
         tries = exc.args[2] + 1 if len(exc.args) > 2 and isinstance(exc.args[2], int) else "several"
         raise ClusterError(
