@@ -134,3 +134,16 @@ def test_importing_panelaero_leaves_numpys_warnings_on():
     code = ("import numpy as np; from dpflutter.aero.doublet_lattice import _panelaero; "
             "before = np.geterr(); _panelaero(); assert np.geterr() == before, np.geterr()")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_tables_do_not_depend_on_the_number_of_cores(monkeypatch):
+    # the frequencies' kernels run on one thread per core, the inverses one after another: a
+    # cached table must not depend on the machine that computed it (bit for bit)
+    import dpflutter.aero.doublet_lattice as module
+
+    frequencies = np.array([0.0, 0.1, 0.5, 1.0, 2.0])
+    monkeypatch.setattr(module.os, "cpu_count", lambda: 4)
+    threaded = lattice().generalised_forces(0.3, frequencies)
+    monkeypatch.setattr(module.os, "cpu_count", lambda: 1)
+    serial = lattice().generalised_forces(0.3, frequencies)
+    assert np.array_equal(threaded, serial)
