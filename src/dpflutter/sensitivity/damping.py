@@ -90,27 +90,21 @@ def damping_aggregate(
     the window's edge f_c); slopes: {name: object with ``central(U)`` giving dA/dp at U} for the
     derivatives (e.g. :class:`dpflutter.sensitivity.fields.MatrixSlope`)."""
     speeds = np.asarray(speeds, dtype=float)
-    values = np.linalg.eigvals(matrix.at(speeds))  # the value needs no eigenvectors
+    values, vectors = np.linalg.eig(matrix.at(speeds))
     d = damping(values, floor)
-    w, _ = window(np.abs(values.imag) / (2 * np.pi), band)
+    frequency = np.abs(values.imag) / (2 * np.pi)
+    w, dw = window(frequency, band)
     value, weights = ks(d, rho, w)
-    top, total = float(d[w > 0].max()), float(np.sum(w * np.exp(rho * (d - d[w > 0].max()))))
     derivatives = {name: 0.0 for name in (slopes or {})}
     significant = weights > NEGLIGIBLE * weights.max()
-    for j in np.flatnonzero(significant.any(axis=1)) if slopes else ():
-        # the speeds whose roots carry weight, solved again with eigenvectors (their roots in the
-        # order of that solve: the weights are recomputed from them, with the same normalisation)
-        here, vectors = np.linalg.eig(matrix.at(speeds[j]))
-        d_j = damping(here, floor)
-        w_j, dw_j = window(np.abs(here.imag) / (2 * np.pi), band)
-        weights_j = w_j * np.exp(rho * (d_j - top)) / total
-        keep = np.flatnonzero(weights_j > NEGLIGIBLE * weights.max())
-        left = np.linalg.inv(vectors)[keep]  # rows: left eigenvectors, scaled so left @ right = I
-        right = vectors[:, keep]
-        roots = here[keep]
-        log_w = dw_j[keep] / w_j[keep] * np.sign(roots.imag) / (2 * np.pi)  # d ln w / d Im s
-        for name, slope in slopes.items():
+    for j in np.flatnonzero(significant.any(axis=1)):
+        keep = np.flatnonzero(significant[j])
+        left = np.linalg.inv(vectors[j])[keep]  # rows: left eigenvectors, scaled so left @ right = I
+        right = vectors[j][:, keep]
+        roots = values[j, keep]
+        log_w = dw[j, keep] / w[j, keep] * np.sign(roots.imag) / (2 * np.pi)  # d ln w / d Im s
+        for name, slope in (slopes or {}).items():
             ds = np.einsum("ki,ij,jk->k", left, slope.central(speeds[j]), right)
             dd = damping_derivative(roots, ds, floor) + log_w * ds.imag / rho
-            derivatives[name] += float(weights_j[keep] @ dd)
+            derivatives[name] += float(weights[j, keep] @ dd)
     return DampingAggregate(speeds, value, float(d[w == 1].max()), derivatives)
