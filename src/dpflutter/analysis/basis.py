@@ -4,7 +4,7 @@
 structure (Petrov-Galerkin projection on the right and left modes, :mod:`dpflutter.solve.reduction`;
 the Wagner lag states are kept whole). n starts at the tracked modes plus MARGIN_MODES and is
 doubled, up to full order, until the first flutter and divergence onsets of a size are
-confirmed on the next size within ``analysis.speed_tolerance`` (:func:`confirmed`: each onset
+confirmed on the next size within BASIS_SHARE of ``analysis.speed_tolerance`` (:func:`confirmed`: each onset
 refined again on the larger basis, and no growing root of the larger basis below the first
 onset), or failing that until a full search on the next size agrees; the smaller of the two is
 then used, and the estimate reported is that largest change (m/s): the measured error of the
@@ -28,6 +28,14 @@ from dpflutter.model.schema import Model
 #: The first basis has this many modes more than analysis.tracked_modes (so that no tracked mode
 #: is the basis's last); each further size doubles it.
 MARGIN_MODES = 4
+#: Share of analysis.speed_tolerance that the basis may spend: an onset is reported within half the
+#: tolerance of the basis's own (the middle of a bracket one tolerance wide), so that the basis's
+#: error, measured against one twice as large, may take the other half for the answer to stay
+#: within the tolerance of the full order. (With the whole tolerance a random variant answered
+#: 209.281 m/s against the full order's 209.2705 m/s at tolerance 0.01 m/s.)
+BASIS_SHARE = 0.5
+#: Precision of the onset refined on the larger basis, in speed tolerances: fine beside BASIS_SHARE.
+CONFIRM_PRECISION = 0.1
 
 
 @dataclass(frozen=True)
@@ -97,6 +105,7 @@ def _choose_basis(model: Model, case: str, search):
         problem = full.reduced(setting)
         return problem, BasisChoice(problem.basis_size, n_full, None), None
     tolerance = model.analysis.speed_tolerance
+    allowed = BASIS_SHARE * tolerance
     size = model.analysis.tracked_modes + MARGIN_MODES
     previous, tried = None, []
     while True:
@@ -107,12 +116,12 @@ def _choose_basis(model: Model, case: str, search):
         tried.append(problem.basis_size)
         if previous is not None:
             change = confirmed(previous[0], problem, previous[1], tolerance)
-            if change <= tolerance:
+            if change <= allowed:
                 return previous[0], BasisChoice(previous[0].basis_size, n_full, change, tuple(tried)), previous[1]
         result = search(problem)
         if previous is not None:
             change = _change(_speeds(previous[1].summary()), _speeds(result.summary()))
-            if change <= tolerance:
+            if change <= allowed:
                 return previous[0], BasisChoice(previous[0].basis_size, n_full, change, tuple(tried)), previous[1]
         if problem.basis_size is None:
             return problem, BasisChoice(None, n_full, None, tuple(tried)), result
@@ -169,14 +178,14 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
                 lo, hi = growth(bracket_speeds[0]), growth(bracket_speeds[1])
                 if not lo < 0 < hi:
                     return float("inf")
-                speed = bracketed_root(growth, *bracket_speeds, 0.5 * tolerance, lo, hi)
+                speed = bracketed_root(growth, *bracket_speeds, CONFIRM_PRECISION * tolerance, lo, hi)
             except _Unconfirmed:
                 return float("inf")
         else:
             signs = matrix.determinant_sign(bracket_speeds)
             if signs[0] * signs[1] >= 0:
                 return float("inf")
-            speed = divergence_crossing(matrix, (*bracket_speeds, *signs), True, tolerance).speed
+            speed = divergence_crossing(matrix, (*bracket_speeds, *signs), True, CONFIRM_PRECISION * tolerance).speed
         change = max(change, abs(speed - c.speed))
     first = min((c.speed for c in onsets), default=float(result.speeds[-1]))
     check = CONFIRM_SPEEDS * (first - half)
