@@ -130,3 +130,12 @@ def test_a_pair_that_diverges_between_two_complex_ends_is_found():
     model = dpflutter.load_model(DATA / "certified" / "pair_diverges_between_complex_ends.yaml")
     answer, truth = compare(model, 1.0)
     assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
+
+
+def test_the_basis_error_leaves_the_answer_within_the_tolerance():
+    # benchmarks/certified_vs_brute.py --seed 31 --family distinct, variant 340: a 14-mode basis
+    # confirmed within the whole tolerance on 28 modes answered 209.281 m/s, 0.0105 m/s above the
+    # full order's onset (209.2705 m/s); the basis now spends half the tolerance only
+    model = dpflutter.load_model(DATA / "certified" / "basis_error_beyond_tolerance.yaml")
+    answer, truth = compare(model, 1.0)
+    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
