@@ -139,3 +139,14 @@ def test_the_basis_error_leaves_the_answer_within_the_tolerance():
     model = dpflutter.load_model(DATA / "certified" / "basis_error_beyond_tolerance.yaml")
     answer, truth = compare(model, 1.0)
     assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
+
+
+def test_growth_at_rest_hidden_by_the_lag_states_is_removed():
+    # benchmarks/certified_vs_brute.py --seed 33 --family stand-in, variant 323: a 201 Hz pair of the
+    # beam grows by 0.07 1/s at 0+ m/s (a discretisation artefact), but at exactly 0 m/s the zero
+    # columns of the lag states inflated its error bound to 27 1/s, so it was not removed: brute
+    # force saw growth from 0.001 m/s, the answer was 255.69 m/s. Now the lag states are set aside
+    # at rest and nothing grows below the answer.
+    model = dpflutter.load_model(DATA / "certified" / "standin_growth_hidden_at_rest.yaml")
+    answer, truth = compare(model, 1.0)
+    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)

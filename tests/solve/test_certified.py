@@ -128,3 +128,17 @@ def test_balancing_is_scipys():
         expected, transform = scipy.linalg.matrix_balance(a, permute=True, scale=True)
         got, mine = _balance(a)
         assert np.array_equal(got, expected) and np.array_equal(mine, transform)
+
+
+def test_growth_at_rest_is_found_beside_states_that_nothing_depends_on():
+    # A(0) = [[S, 0], [W, 0]]: a growing pair of S (Re 0.05) beside two states with zero columns (lag
+    # states at rest). The correction removes the pair's growth and leaves the zero roots and W alone.
+    s = np.array([[0.05, 10.0], [-10.0, 0.05]])
+    a = np.zeros((4, 4))
+    a[:2, :2] = s
+    a[2:, :2] = [[1.0, 0.5], [0.0, 2.0]]
+    corrected = a + dissipative_at_rest(a)
+    values = np.linalg.eigvals(corrected)
+    assert np.max(values.real) <= 1e-12
+    assert np.allclose(np.sort(np.abs(values)), [0.0, 0.0, 10.0, 10.0], atol=1e-12)
+    assert np.array_equal(corrected[2:], a[2:])

@@ -420,7 +420,8 @@ class Bounds:
         c0, c1 = a.curvatures[i], b.curvatures[j]
         self.slopes0, self.slopes1 = d0.real, d1.real
         upper, self.curvature = _upper_bound(s0.real, s1.real, d0.real, d1.real, c0.real, c1.real, h)
-        self.threshold = np.maximum(a.errors[i], b.errors[j])
+        # growth inside is Re s > e there, e unknown between the ends: the smaller end's
+        self.threshold = np.minimum(a.errors[i], b.errors[j])
         self.growth = _finite(upper - self.threshold)
         # q = (Im s)^2, its slope 2 Im Im' and curvature 2 (Im'^2 + Im Im''): the least q inside
         q_min = -_upper_bound(-s0.imag**2, -s1.imag**2, -2 * s0.imag * d0.imag, -2 * s1.imag * d1.imag,

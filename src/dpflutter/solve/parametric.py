@@ -158,15 +158,23 @@ def dissipative_at_rest(a: np.ndarray) -> np.ndarray:
     """
     from dpflutter.solve.rounding import rounding_errors  # noqa: PLC0415 (solve.rounding is a leaf; here for one call)
 
-    values, right = np.linalg.eig(a)
+    # States that nothing depends on at rest (identically zero columns: the aerodynamic lag states,
+    # whose decay and feedback vanish with the speed) only add zero roots: A(0) is block triangular
+    # with them, and its other roots are those of the rest. Solved alone, the rest keeps its own
+    # balancing and accuracy (a stiff stand-in with the lag states left in had a 201 Hz root's
+    # error bound 27 1/s instead of 3e-3, which hid its growth of 0.07 1/s).
+    keep = np.flatnonzero(a.any(axis=0))
+    rest = a[np.ix_(keep, keep)]
+    values, right = np.linalg.eig(rest)
     try:
         left = np.linalg.inv(right)
     except np.linalg.LinAlgError:
         return np.zeros_like(a)
-    growing = values.real > rounding_errors(a, right, left)
-    if not growing.any():
-        return np.zeros_like(a)
-    return -((right[:, growing] * values.real[growing]) @ left[growing]).real
+    growing = values.real > rounding_errors(rest, right, left)
+    change = np.zeros_like(a)
+    if growing.any():
+        change[np.ix_(keep, keep)] = -((right[:, growing] * values.real[growing]) @ left[growing]).real
+    return change
 
 
 def _coefficient_value(f: Coefficient, u: np.ndarray) -> np.ndarray:
