@@ -3,6 +3,7 @@
 Nothing of the certified search is used, only the definitions it certifies: the model's full-order
 state matrix A(U) (:attr:`dpflutter.analysis.Problem.full_matrix`), a root grows when its real
 part exceeds its own rounding error bound (:func:`dpflutter.solve.rounding.rounding_errors`), and
+that of every root whose error disk overlaps its own (:func:`dpflutter.solve.rounding.growth_margins`), and
 roots above the frequency limit are outside the model. Every eigenvalue is computed at every
 speed of a uniform grid from 0 m/s; the lowest onset is the first grid speed where a root grows,
 bisected (every eigenvalue at each trial speed) against the grid speed before it. A hump
@@ -15,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from dpflutter.analysis import Problem
-from dpflutter.solve.rounding import rounding_errors
+from dpflutter.solve.rounding import growth_margins, rounding_errors
 
 
 #: Speeds per batched solve (memory: CHUNK x N^2).
@@ -36,7 +37,7 @@ def growing(matrix, speeds: np.ndarray, limit: float) -> np.ndarray:
         values, right = np.linalg.eig(a)
         errors = rounding_errors(a, right, np.linalg.inv(right))
         inside = np.abs(values.imag) <= limit
-        out[k] = np.any(inside & (values.real > errors))
+        out[k] = np.any(inside & (growth_margins(values, errors) > 0))
     return out
 
 

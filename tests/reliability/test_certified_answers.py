@@ -150,3 +150,31 @@ def test_growth_at_rest_hidden_by_the_lag_states_is_removed():
     model = dpflutter.load_model(DATA / "certified" / "standin_growth_hidden_at_rest.yaml")
     answer, truth = compare(model, 1.0)
     assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
+
+
+def test_a_root_neutral_within_its_error_at_a_bracket_start_is_located():
+    # benchmarks/certified_vs_brute.py --seed 43 --family stand-in, variant 434: the root to locate
+    # had Re s = 0.47 1/s at the bracket's start, within its own error there but above the
+    # interval's threshold (the smaller end error): Brent's bracket had the same sign at both ends
+    model = dpflutter.load_model(DATA / "certified" / "neutral_root_at_bracket_start.yaml")
+    answer, truth = compare(model, 1.0)
+    assert answer is not None and not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
+
+
+def test_a_cluster_of_noisy_real_roots_is_not_growth():
+    # benchmarks/certified_vs_brute.py --seed 43 --family stand-in, variant 394: at full order the stand-ins
+    # leave a cluster of real roots at +6 to +14 1/s whose error disks overlap (bounds 4 to 1.4e4 1/s)
+    # and reach into Re s < 0: which of them is where is unknown, so none is counted as growing
+    # (dpflutter.solve.rounding.growth_margins). The physical model (the reduced basis, without the
+    # stand-ins' stiff modes) has no onset up to 300 m/s.
+    from dpflutter.solve.rounding import growth_margins, rounding_errors
+
+    model = dpflutter.load_model(DATA / "certified" / "noise_cluster_of_real_roots.yaml")
+    a = Problem(model, "coupled", None).full_matrix.at(200.0)
+    values, right = np.linalg.eig(a)
+    errors = rounding_errors(a, right, np.linalg.inv(right))
+    noisy = (np.abs(values.imag) < 1e-9) & (values.real > errors)
+    assert noisy.any()  # a per-root test would call these growth
+    assert not np.any(growth_margins(values, errors)[noisy] > 0)
+    answer, truth = compare(model, 2.0)
+    assert answer is None and truth is None

@@ -142,3 +142,16 @@ def test_growth_at_rest_is_found_beside_states_that_nothing_depends_on():
     assert np.max(values.real) <= 1e-12
     assert np.allclose(np.sort(np.abs(values)), [0.0, 0.0, 10.0, 10.0], atol=1e-12)
     assert np.array_equal(corrected[2:], a[2:])
+
+
+def test_growth_is_certain_only_when_the_whole_cluster_of_error_disks_grows():
+    from dpflutter.solve.rounding import growth_margins
+
+    # a lone root: its own margin; two overlapping disks: the least of both; a chain spreads
+    values = np.array([5.0 + 0j, 10.0, 10.5, 11.2, -3.0])
+    errors = np.array([1.0, 0.3, 0.3, 0.5, 0.1])
+    margins = growth_margins(values, errors)
+    assert margins[0] == 4.0 and margins[4] == -3.1
+    assert np.allclose(margins[1:4], 9.7)  # 10 +- 0.3 touches 10.5 +- 0.3, which touches 11.2 +- 0.5
+    errors[2] = 12.0  # one disk reaching into Re s < 0 makes the whole chain uncertain, 5 included
+    assert np.all(growth_margins(values, errors)[:4] < 0)

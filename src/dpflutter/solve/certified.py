@@ -40,7 +40,7 @@ import numpy as np
 from dpflutter.solve.bracket import bracketed_root
 from dpflutter.solve.inverse import nearest_eigenpair, nearest_eigenvalue
 from dpflutter.solve.parametric import ParametricMatrix
-from dpflutter.solve.rounding import rounding_errors
+from dpflutter.solve.rounding import growth_margins, rounding_errors
 
 #: K, the curvature bound of a root's damping between two evaluated speeds, is this many times the
 #: largest curvature at the ends (the root's own and the Hermite interpolant's): room for the
@@ -72,8 +72,13 @@ class Snapshot:
 
     def growing(self, kind: str, limit: float) -> np.ndarray:
         """Mask (N,) of the roots of ``kind`` ('flutter': complex, upper half; 'divergence': real;
-        'any': either) that grow beyond their error, at or below the frequency ``limit`` (rad/s)."""
-        return self.of_kind(kind, limit) & (self.values.real > self.errors)
+        'any': either) that certainly grow (their error disks' cluster in Re s > 0), at or below ``limit`` (rad/s)."""
+        return self.of_kind(kind, limit) & (self.margins > 0)
+
+    @cached_property
+    def margins(self) -> np.ndarray:
+        """How certainly each root grows, 1/s (> 0: it does): :func:`growth_margins`."""
+        return growth_margins(self.values, self.errors)
 
     def of_kind(self, kind: str, limit: float) -> np.ndarray:
         """Mask (N,) of the roots of ``kind`` within the frequency limit (rad/s)."""
@@ -317,8 +322,12 @@ class CertifiedSearch:
                 raise _Lost
             return found[0]
 
-        # zero damping, or where growth becomes certain for a root that is neutral within its error at u0
-        level = 0.0 if r0.real < 0 else threshold
+        # zero damping, or where growth becomes certain for a root that is neutral within its error at
+        # u0 (its damping there, when above the threshold: the interval's threshold is the smaller
+        # end error, and the root does not grow at u0 by its own)
+        level = 0.0 if r0.real < 0 else max(threshold, r0.real)
+        if not r1.real > level:
+            return None  # no crossing of that level to locate: the caller bisects
         try:
             speed = bracketed_root(lambda u: root_at(u).real - level, u0, u1, 0.25 * self.tolerance,
                                    r0.real - level, r1.real - level)
@@ -354,7 +363,7 @@ class CertifiedSearch:
             return None
         for speed in sorted(self.evaluated):
             s = self.evaluated[speed]
-            beyond = ~s.real & (s.values.imag > self.limit) & (s.values.real > s.errors)
+            beyond = ~s.real & (s.values.imag > self.limit) & (s.margins > 0)
             if beyond.any():
                 return Outside(speed, float(s.values.imag[beyond].min()) / (2 * np.pi))
         return None

@@ -156,7 +156,7 @@ def dissipative_at_rest(a: np.ndarray) -> np.ndarray:
     64 % chord), which vanishes as the mesh is refined. That growth, and only that, is removed
     (docs/theory.md, sec. 2): a model without it is left exactly as it is.
     """
-    from dpflutter.solve.rounding import rounding_errors  # noqa: PLC0415 (solve.rounding is a leaf; here for one call)
+    from dpflutter.solve.rounding import growth_margins, rounding_errors  # noqa: PLC0415 (solve.rounding is a leaf; here for one call)
 
     # States that nothing depends on at rest (identically zero columns: the aerodynamic lag states,
     # whose decay and feedback vanish with the speed) only add zero roots: A(0) is block triangular
@@ -170,7 +170,7 @@ def dissipative_at_rest(a: np.ndarray) -> np.ndarray:
         left = np.linalg.inv(right)
     except np.linalg.LinAlgError:
         return np.zeros_like(a)
-    growing = values.real > rounding_errors(rest, right, left)
+    growing = growth_margins(values, rounding_errors(rest, right, left)) > 0
     change = np.zeros_like(a)
     if growing.any():
         change[np.ix_(keep, keep)] = -((right[:, growing] * values.real[growing]) @ left[growing]).real

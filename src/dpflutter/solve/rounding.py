@@ -50,3 +50,23 @@ def _balance(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 _GEBAL = scipy.linalg.get_lapack_funcs("gebal", (np.zeros(1),))
+
+
+def growth_margins(values: np.ndarray, errors: np.ndarray) -> np.ndarray:
+    """Re s_i - e_i, the least over root i's cluster: the roots whose error disks |s - s_j| <= e_j
+    overlap it, directly or through others. A connected set of k such disks holds exactly k
+    eigenvalues of the exact matrix (Bauer-Fike with a continuity argument: Golub & Van Loan,
+    *Matrix Computations*, 4th ed., sec. 7.2.2), but which lies where is not known; so a root
+    certainly grows (> 0) only when every disk of its cluster lies in Re s > 0. A lone root's
+    margin is its own Re s - e. (A stand-in stiffness of 4e14 once gave a cluster of real roots at
+    +6 to +14 1/s with errors from 4 to 1.4e4 1/s: noise that a per-root test called growth.)"""
+    margins = values.real - errors
+    with np.errstate(invalid="ignore"):
+        overlap = np.abs(values[:, None] - values[None, :]) <= errors[:, None] + errors[None, :]
+    if overlap.sum() == values.size:  # the usual case: every disk alone
+        return margins
+    while True:  # the cluster's least margin spreads along overlaps (a few rounds: clusters are small)
+        spread = np.min(np.where(overlap, margins[None, :], np.inf), axis=1)
+        if np.array_equal(spread, margins):
+            return margins
+        margins = spread
