@@ -122,43 +122,32 @@ def test_random_variants_are_never_less_safe_than_brute_force(family):
     assert compared == 2
 
 
-def test_a_pair_that_diverges_between_two_complex_ends_is_found():
-    # benchmarks/certified_vs_brute.py --seed 4 --family hump, variant 24 (a rescaled fixture): a
-    # conjugate pair meets the real axis at 143.6 m/s, one real root diverges at 145.86 m/s and the
-    # pair parts again at 152.5 m/s, all inside the coarse interval 142-162 m/s where the pair is
-    # complex and stable at both ends. Brute force 145.86 m/s; the search once answered 152.51 m/s.
-    model = dpflutter.load_model(DATA / "certified" / "pair_diverges_between_complex_ends.yaml")
+#: Models a random variant once answered non-conservatively (benchmarks/certified_vs_brute.py), each
+#: with what the search lacked; the file's header says more.
+REGRESSIONS = {
+    # seed 4, hump, variant 24: a pair meets the real axis at 143.6 m/s, diverges at 145.86 m/s and
+    # parts again at 152.5 m/s inside the coarse interval 142-162 m/s, complex and stable at both
+    # ends; the search answered its 0.013 Hz flutter at 152.51 m/s
+    "pair_diverges_between_complex_ends.yaml": "a pair that meets the real axis inside an interval",
+    # seed 31, distinct, variant 340: a 14-mode basis confirmed within the whole tolerance on 28
+    # modes answered 209.281 m/s against the full order's 209.2705 m/s
+    "basis_error_beyond_tolerance.yaml": "the basis spending the whole tolerance",
+    # seed 33, stand-in, variant 323: a 201 Hz beam pair grows by 0.07 1/s at 0+ m/s; at exactly 0 m/s
+    # the lag states' zero columns inflated its error bound to 27 1/s, so it was not removed (answer
+    # 255.69 m/s, growth from 0.001 m/s)
+    "standin_growth_hidden_at_rest.yaml": "growth at rest beside the lag states",
+    # seed 43, stand-in, variant 434: the root to locate had Re s = 0.47 1/s at the bracket's start,
+    # within its own error there but above the interval's threshold: Brent had no bracket (an error)
+    "neutral_root_at_bracket_start.yaml": "a root neutral within its error at a bracket's start",
+}
+
+
+@pytest.mark.parametrize("name", sorted(REGRESSIONS))
+def test_a_case_once_answered_non_conservatively(name):
+    model = dpflutter.load_model(DATA / "certified" / name)
     answer, truth = compare(model, 1.0)
-    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
-
-
-def test_the_basis_error_leaves_the_answer_within_the_tolerance():
-    # benchmarks/certified_vs_brute.py --seed 31 --family distinct, variant 340: a 14-mode basis
-    # confirmed within the whole tolerance on 28 modes answered 209.281 m/s, 0.0105 m/s above the
-    # full order's onset (209.2705 m/s); the basis now spends half the tolerance only
-    model = dpflutter.load_model(DATA / "certified" / "basis_error_beyond_tolerance.yaml")
-    answer, truth = compare(model, 1.0)
-    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
-
-
-def test_growth_at_rest_hidden_by_the_lag_states_is_removed():
-    # benchmarks/certified_vs_brute.py --seed 33 --family stand-in, variant 323: a 201 Hz pair of the
-    # beam grows by 0.07 1/s at 0+ m/s (a discretisation artefact), but at exactly 0 m/s the zero
-    # columns of the lag states inflated its error bound to 27 1/s, so it was not removed: brute
-    # force saw growth from 0.001 m/s, the answer was 255.69 m/s. Now the lag states are set aside
-    # at rest and nothing grows below the answer.
-    model = dpflutter.load_model(DATA / "certified" / "standin_growth_hidden_at_rest.yaml")
-    answer, truth = compare(model, 1.0)
-    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
-
-
-def test_a_root_neutral_within_its_error_at_a_bracket_start_is_located():
-    # benchmarks/certified_vs_brute.py --seed 43 --family stand-in, variant 434: the root to locate
-    # had Re s = 0.47 1/s at the bracket's start, within its own error there but above the
-    # interval's threshold (the smaller end error): Brent's bracket had the same sign at both ends
-    model = dpflutter.load_model(DATA / "certified" / "neutral_root_at_bracket_start.yaml")
-    answer, truth = compare(model, 1.0)
-    assert answer is not None and not non_conservative(answer, truth, model.analysis.speed_tolerance), (answer, truth)
+    assert answer is not None or truth is None, REGRESSIONS[name]
+    assert not non_conservative(answer, truth, model.analysis.speed_tolerance), (REGRESSIONS[name], answer, truth)
 
 
 def test_a_cluster_of_noisy_real_roots_is_not_growth():
