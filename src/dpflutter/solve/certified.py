@@ -40,7 +40,7 @@ import numpy as np
 from dpflutter.solve.bracket import bracketed_root
 from dpflutter.solve.inverse import nearest_eigenpair, nearest_eigenvalue
 from dpflutter.solve.parametric import ParametricMatrix
-from dpflutter.solve.rounding import growth_margins, rounding_errors
+from dpflutter.solve.rounding import growth_margins, overlapping, rounding_errors
 
 #: K, the curvature bound of a root's damping between two evaluated speeds, is this many times the
 #: largest curvature at the ends (the root's own and the Hermite interpolant's): room for the
@@ -147,7 +147,7 @@ def _snapshot(speed, a, values, right, first, second) -> Snapshot:
     coupling = left @ first @ right  # P_ij = y_i A' x_j
     slopes = np.diagonal(coupling).copy()
     gaps = values[:, None] - values[None, :]
-    degenerate = np.abs(gaps) <= errors[:, None] + errors[None, :]  # roots the solve cannot tell apart
+    degenerate = overlapping(values, errors)
     np.fill_diagonal(degenerate, False)
     gaps[degenerate] = np.inf
     np.fill_diagonal(gaps, np.inf)

@@ -52,6 +52,13 @@ def _balance(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 _GEBAL = scipy.linalg.get_lapack_funcs("gebal", (np.zeros(1),))
 
 
+def overlapping(values: np.ndarray, errors: np.ndarray) -> np.ndarray:
+    """(N, N) mask of the pairs of roots whose error disks overlap, |s_i - s_j| <= e_i + e_j: roots
+    the solve cannot tell apart (every root overlaps itself)."""
+    with np.errstate(invalid="ignore"):  # infinite errors (a defective solve): inf - inf
+        return np.abs(values[:, None] - values[None, :]) <= errors[:, None] + errors[None, :]
+
+
 def growth_margins(values: np.ndarray, errors: np.ndarray) -> np.ndarray:
     """Re s_i - e_i, the least over root i's cluster: the roots whose error disks |s - s_j| <= e_j
     overlap it, directly or through others. A connected set of k such disks holds exactly k
@@ -61,8 +68,7 @@ def growth_margins(values: np.ndarray, errors: np.ndarray) -> np.ndarray:
     margin is its own Re s - e. (A stand-in stiffness of 4e14 once gave a cluster of real roots at
     +6 to +14 1/s with errors from 4 to 1.4e4 1/s: noise that a per-root test called growth.)"""
     margins = values.real - errors
-    with np.errstate(invalid="ignore"):
-        overlap = np.abs(values[:, None] - values[None, :]) <= errors[:, None] + errors[None, :]
+    overlap = overlapping(values, errors)
     if overlap.sum() == values.size:  # the usual case: every disk alone
         return margins
     while True:  # the cluster's least margin spreads along overlaps (a few rounds: clusters are small)
