@@ -37,7 +37,7 @@ sys.path.insert(0, str(ROOT / "tests" / "reliability"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from brute_force import lowest_onset  # noqa: E402
-from fast_vs_full import save, variants  # noqa: E402
+from fast_vs_full import print_tally, save, variants  # noqa: E402
 
 from dpflutter.analysis import Problem  # noqa: E402
 
@@ -97,7 +97,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("certified_vs_brute"))
     parser.add_argument("--family", choices=FAMILIES, default=None, help="every variant of this family (default: drawn)")
     args = parser.parse_args()
-    tally = {f: {"compared": 0, "refused": 0, "non-conservative": 0, "below": 0, "seconds": 0.0} for f in FAMILIES}
+    tally = {f: {"compared": 0, "refused": 0, "non-conservative": 0, "below": 0, "CPU s": 0.0} for f in FAMILIES}
     for i, _, data, rng in variants(args.seed, args.count):
         family = FAMILIES[int(rng.integers(len(FAMILIES)))]
         family = args.family or family
@@ -109,7 +109,7 @@ def main() -> None:
         start = time.process_time()
         answer, truth = compare(model, args.step)
         row = tally[family]
-        row["seconds"] += time.process_time() - start
+        row["CPU s"] += time.process_time() - start
         row["compared"] += 1
         tolerance = model.analysis.speed_tolerance
         if truth is not None and answer is not None and answer < truth - tolerance:
@@ -118,9 +118,7 @@ def main() -> None:
             row["non-conservative"] += 1
             tag = save(args.out, f"s{args.seed}_{i:05d}_{family}", model)
             print(f"{tag}: answer {answer}, brute force {truth}", flush=True)
-    print(f"{'family':<10} {'compared':>9} {'refused':>8} {'non-conservative':>17} {'below':>6} {'CPU s':>7}")
-    for name, t in tally.items():
-        print(f"{name:<10} {t['compared']:>9} {t['refused']:>8} {t['non-conservative']:>17} {t['below']:>6} {t['seconds']:>7.0f}")
+    print_tally(tally, "family")
 
 
 if __name__ == "__main__":

@@ -145,6 +145,15 @@ def save(folder: Path, tag: str, model: dpflutter.Model) -> str:
     return tag
 
 
+def print_tally(tally: dict[str, dict[str, float]], label: str) -> None:
+    """``tally`` (row name -> {column: count or seconds}) as a table, columns in the rows' order."""
+    columns = list(next(iter(tally.values())))
+    first = max(len(label), *map(len, tally)) + 1
+    print(f"{label:<{first}}" + "".join(f" {c:>{len(c) + 1}}" for c in columns))
+    for name, row in tally.items():
+        print(f"{name:<{first}}" + "".join(f" {row[c]:>{len(c) + 1}.0f}" for c in columns))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=0)
@@ -169,9 +178,7 @@ def main() -> None:
             tag = save(args.out, f"s{args.seed}_{i:05d}_{name}", model)
             (args.out / f"{tag}.json").write_text(json.dumps({"fast": fast, "full": full, "differences": found}, indent=1, default=float))  # atomic-ok: a study's scratch output
             print(f"{tag}: {'; '.join(found)}", flush=True)
-    print(f"{'model':<8} {'compared':>9} {'refused':>8} {'disagree':>9}")
-    for name, t in tally.items():
-        print(f"{name:<8} {t['compared']:>9} {t['refused']:>8} {t['disagree']:>9}")
+    print_tally(tally, "model")
 
 
 if __name__ == "__main__":
