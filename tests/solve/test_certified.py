@@ -126,7 +126,9 @@ def test_balancing_is_scipys():
         a = rng.standard_normal((n, n)) * np.exp(rng.uniform(-16, 16, n))[:, None]
         a[rng.random((n, n)) < 0.6] = 0.0
         expected, transform = scipy.linalg.matrix_balance(a, permute=True, scale=True)
-        got, mine = _balance(a)
+        got, order, scale = _balance(a)
+        mine = np.zeros((n, n))
+        mine[order, np.arange(n)] = scale
         assert np.array_equal(got, expected) and np.array_equal(mine, transform)
 
 

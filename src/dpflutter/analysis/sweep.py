@@ -15,7 +15,7 @@ from dpflutter.coupling.system import air_density
 from dpflutter.model.schema import Model
 from dpflutter.solve.certified import Certified
 from dpflutter.solve.critical import Crossing, divergence_crossings, flutter_crossings
-from dpflutter.solve.search import crossing, first_onsets
+from dpflutter.solve.search import certified_onsets, crossing
 from dpflutter.solve.tracking import spectra, track
 
 #: The tracking grid has at least this many uniform speeds from 0 m/s to the top speed: a
@@ -79,9 +79,8 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
 
     certified = problem.certified.get(float(speeds[-1]))
     if certified is None:
-        *_, certified = first_onsets(problem.matrix, grid, start.roots, start.vectors,
-                                               model.analysis.speed_tolerance, problem.frequency_limit,
-                                               solved=problem.solved_spectra)
+        _, certified = certified_onsets(problem.matrix, grid, model.analysis.speed_tolerance,
+                                        problem.frequency_limit, solved=problem.solved_spectra)
     reused = dict(problem.solved_spectra)  # a fast search's, taken: not kept with the result (result.problem)
     problem.solved_spectra.clear()
     known = spectra(problem.matrix, grid[1:], advance if progress is not None else None, known=reused)

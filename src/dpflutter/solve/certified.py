@@ -130,31 +130,60 @@ def snapshots(matrix: ParametricMatrix, speeds: np.ndarray) -> list[Snapshot]:
         u = speeds[start : start + CHUNK]
         a = matrix.at(u)
         values, right = np.linalg.eig(a)
-        first, second = matrix.slope(u), matrix.curvature(u)
-        for k in range(u.size):
-            out.append(_snapshot(float(u[k]), a[k], values[k], right[k], first[k], second[k]))
+        out.extend(_snapshots(u, a, values, right, matrix.slope(u), matrix.curvature(u)))
     return out
 
 
-def _snapshot(speed, a, values, right, first, second) -> Snapshot:
-    n = values.size
-    try:
-        left = np.linalg.inv(right)
-    except np.linalg.LinAlgError:
-        inf = np.full(n, np.inf)
-        return Snapshot(speed, values, right, np.full((n, n), np.nan, dtype=complex), inf, inf, inf)
-    errors = rounding_errors(a, right, left)
-    coupling = left @ first @ right  # P_ij = y_i A' x_j
-    slopes = np.diagonal(coupling).copy()
-    gaps = values[:, None] - values[None, :]
+def _snapshots(speeds, a, values, right, first, second) -> list[Snapshot]:
+    """The snapshots of one batch: stacks (K, N, N) of A, its eigenvectors, A' and A'' and the (K, N)
+    eigenvalues, every product on the whole stack at once."""
+    left, solved = _inverses(right)
+    if solved.all():
+        errors = rounding_errors(a, right, left)
+    else:
+        errors = np.full(values.shape, np.inf)
+        if solved.any():
+            errors[solved] = rounding_errors(a[solved], right[solved], left[solved])
+    coupling = left @ _times(first, right)  # P_ij = y_i A' x_j
+    slopes = np.diagonal(coupling, axis1=1, axis2=2).copy()
+    gaps = values[:, :, None] - values[:, None, :]
     degenerate = overlapping(values, errors)
-    np.fill_diagonal(degenerate, False)
-    gaps[degenerate] = np.inf
-    np.fill_diagonal(gaps, np.inf)
-    curvatures = np.einsum("ij,ji->i", left @ second, right) + 2 * np.sum(coupling * coupling.T / gaps, axis=1)
-    if degenerate.any():
-        _degenerate(degenerate, slopes, curvatures)
-    return Snapshot(speed, values, right, left, slopes, curvatures, errors)
+    diagonal = np.eye(values.shape[1], dtype=bool)
+    degenerate &= ~diagonal
+    gaps[degenerate | diagonal] = np.inf
+    curvatures = np.einsum("kij,kji->ki", left, _times(second, right)) + 2 * np.sum(coupling * np.swapaxes(coupling, 1, 2) / gaps, axis=2)
+    out = []
+    for k, speed in enumerate(speeds.tolist()):
+        if not solved[k]:  # defective: neither counted as growing nor trusted in a bound
+            slopes[k] = curvatures[k] = np.inf
+        elif degenerate[k].any():
+            _degenerate(degenerate[k], slopes[k], curvatures[k])
+        out.append(Snapshot(speed, values[k], right[k], left[k], slopes[k], curvatures[k], errors[k]))
+    return out
+
+
+def _times(m: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """m @ x, as real products where m is real and x complex (a quarter of the flops)."""
+    if np.iscomplexobj(m) or not np.iscomplexobj(x):
+        return m @ x
+    x = np.ascontiguousarray(x)
+    return (m @ x.view(float)).view(complex)
+
+
+def _inverses(right: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """X^-1 of each eigenvector matrix of the stack (K, N, N), and a mask (K,) of those that are
+    invertible (NaN for the others: a defective solve)."""
+    try:
+        return np.linalg.inv(right), np.ones(right.shape[0], dtype=bool)
+    except np.linalg.LinAlgError:
+        left = np.full_like(right, np.nan)
+        solved = np.zeros(right.shape[0], dtype=bool)
+        for k, x in enumerate(right):
+            try:
+                left[k], solved[k] = np.linalg.inv(x), True
+            except np.linalg.LinAlgError:
+                pass
+        return left, solved
 
 
 def _degenerate(degenerate: np.ndarray, slopes: np.ndarray, curvatures: np.ndarray) -> None:
@@ -283,24 +312,38 @@ class CertifiedSearch:
         return self._visit(kind, u0, middle) or self._visit(kind, middle, u1)
 
     def _located(self, kind: str, u0: float, u1: float) -> Onset | None:
-        """The onset in (u0, u1] by Brent's method on the damping of the roots that grow at u1, where
-        the bounds allow it: each is of ``kind`` at both ends and its damping rises monotonically
-        across the interval (its slope stays positive within the curvature bound), and no other
-        root's damping bound reaches growth inside; the lowest of their crossings. Else None: the
-        caller bisects."""
+        """The onset in (u0, u1] from one root's crossing: of the roots that grow at u1, are of
+        ``kind`` at both ends and rise monotonically across the interval (the slope stays positive
+        within the curvature bound), the one whose damping's secant crosses zero first is located
+        by Brent's method, to (lo, hi]. Nothing grows in (u0, lo] if the damping bounds over it show
+        no other root reaching growth; else that interval is visited in turn (count and bounds),
+        and an onset found there comes first. None where no root qualifies: the caller bisects.
+        Many roots growing at once (identical propellers) thus cost one crossing, not one each."""
         a, b = self.at(u0), self.at(u1)
         growing = np.flatnonzero(b.growing(kind, self.limit))
         bounds = self.bounds(u0, u1).of(kind)
-        at = np.flatnonzero(np.isin(bounds.right, growing))
         h = u1 - u0
-        rising = np.minimum(bounds.slopes0[at], bounds.slopes1[at]) - bounds.curvature[at] * h
-        if (at.size != growing.size or not a.of_kind(kind, self.limit)[bounds.left[at]].all() or np.any(rising <= 0)
-                or np.any(np.delete(bounds.paired, at) > 0) or np.any(bounds.lone > 0)):
+        rising = (np.isin(bounds.right, growing) & a.of_kind(kind, self.limit)[bounds.left]
+                  & (np.minimum(bounds.slopes0, bounds.slopes1) - bounds.curvature * h > 0))
+        at = np.flatnonzero(rising)
+        if at.size == 0:
             return None
-        found = [self.crossing(a, b, bounds.left[m], bounds.right[m], bounds.threshold[m]) for m in at]
-        if any(f is None for f in found):
+        r0, r1 = a.values.real[bounds.left], b.values.real[bounds.right]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            m = at[np.argmin(np.nan_to_num(-r0[at] / (r1[at] - r0[at]), nan=np.inf))]  # the secant's first zero
+        found = self.crossing(a, b, bounds.left[m], bounds.right[m], bounds.threshold[m])
+        if found is None:
             return None
-        return min(found, key=lambda onset: onset.speed)
+        lo = found.bracket[0]
+        if lo <= u0:
+            return found
+        others = np.ones(bounds.left.size, dtype=bool)
+        others[m] = False
+        below = _two_sided(r0[others], r1[others], bounds.slopes0[others], bounds.slopes1[others],
+                           bounds.curvature[others], h, lo - u0) - bounds.threshold[others]
+        if np.all(_finite(below) <= 0) and not np.any(bounds.lone > 0):
+            return found
+        return self._visit(kind, u0, lo) or found
 
     def crossing(self, a: Snapshot, b: Snapshot, i: int, j: int, threshold: float) -> Onset | None:
         """:meth:`_crossing`, once per root and interval."""
@@ -505,23 +548,25 @@ class _Lost(Exception):
     """Inverse iteration did not settle on the root being located."""
 
 
-def _two_sided(r0, r1, d0, d1, k, h) -> np.ndarray:
-    """max over d in [0, h] of min(P0(d), P1(d)), P0 = r0 + d0 d + k d^2/2, P1 = r1 - d1 (h - d) + k (h - d)^2/2.
+def _two_sided(r0, r1, d0, d1, k, h, width=None) -> np.ndarray:
+    """max over d in [0, w] of min(P0(d), P1(d)), P0 = r0 + d0 d + k d^2/2, P1 = r1 - d1 (h - d) + k (h - d)^2/2,
+    w = ``width`` (default h: the whole interval).
 
     Both are convex in d and P0 - P1 is linear in d, so the maximum of their minimum is at an end
     or where they cross (an exact maximum, no sampling)."""
+    w = h if width is None else width
     def p0(d):
         return r0 + d0 * d + 0.5 * k * d * d
 
     def p1(d):
         return r1 - d1 * (h - d) + 0.5 * k * (h - d) ** 2
 
-    ends = np.maximum(np.minimum(p0(0.0), p1(0.0)), np.minimum(p0(h), p1(h)))
+    ends = np.maximum(np.minimum(p0(0.0), p1(0.0)), np.minimum(p0(w), p1(w)))
     # P0 - P1 = c + m d
     c = r0 - r1 + d1 * h - 0.5 * k * h * h
     m = d0 - d1 + k * h
     with np.errstate(divide="ignore", invalid="ignore"):
-        cross = np.clip(np.where(m != 0, -c / m, 0.0), 0.0, h)
+        cross = np.clip(np.where(m != 0, -c / m, 0.0), 0.0, w)
     return np.maximum(ends, np.minimum(p0(cross), p1(cross)))
 
 

@@ -22,18 +22,31 @@ def rounding_errors(a: np.ndarray, right: np.ndarray, left: np.ndarray) -> np.nd
     and kappa_i is large only for the roots that the stiff coordinates act on: the low roots keep
     their accuracy. Measured at 0 m/s on undamped models (true damping exactly 0), the computed
     |Re s| is at most 0.48 of this bound (docs/reliability.md).
+
+    ``a``, ``right`` and ``left`` (X^-1) are (N, N) or stacks (K, N, N); the errors are (N,) or (K, N).
     """
-    balanced, transform = _balance(a)
-    rows = np.argmax(np.abs(transform), axis=0)
-    scale = transform[rows, np.arange(rows.size)]  # T = P D: one nonzero per column
-    kappa = np.linalg.norm(right[rows] / scale[:, None], axis=0) * np.linalg.norm(left[:, rows] * scale[None, :], axis=1)
-    return EPS * np.linalg.norm(balanced) * kappa
+    a, right, left = (np.asarray(m) for m in (a, right, left))
+    single = a.ndim == 2
+    a, right, left = (m.reshape((-1,) + m.shape[-2:]) for m in (a, right, left))
+    norms, scaling = np.empty(a.shape[0]), np.empty(a.shape[:2])
+    for k, matrix in enumerate(a):  # xGEBAL, one matrix a call
+        balanced, order, scale = _balance(matrix)
+        norms[k] = np.linalg.norm(balanced)
+        scaling[k, order] = scale  # T = P D scales original coordinate order[c] by scale[c]
+    # ||T^-1 x_i||^2 = sum_r |X_ri|^2 / w_r^2, ||y_i T||^2 = sum_c |Y_ic|^2 w_c^2 (the permutation
+    # leaves the norms alone)
+    weights = scaling**2
+    x2 = np.einsum("kr,kri->ki", 1.0 / weights, np.abs(right) ** 2)
+    y2 = np.einsum("kic,kc->ki", np.abs(left) ** 2, weights)
+    errors = EPS * norms[:, None] * np.sqrt(x2 * y2)
+    return errors[0] if single else errors
 
 
-def _balance(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _balance(a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """xGEBAL's balanced matrix and its transformation T = P D (A_b = T^-1 A T), as xGEEV balances:
-    the same LAPACK routine as ``scipy.linalg.matrix_balance(a, permute=True, scale=True)``,
-    called directly (its argument checks cost as much as the routine on these small matrices)."""
+    T[order[c], c] = scale[c] (one nonzero per column). The same LAPACK routine as
+    ``scipy.linalg.matrix_balance(a, permute=True, scale=True)``, called directly (its argument
+    checks cost as much as the routine on these small matrices)."""
     balanced, lo, hi, pivscale, info = _GEBAL(a, scale=1, permute=1)
     if info < 0:
         raise ValueError(f"illegal value in argument {-info} of LAPACK gebal")
@@ -44,19 +57,17 @@ def _balance(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     order = np.arange(n)  # applied as xGEBAL applies them: from the last row down to hi, then from 0 up to lo
     for j in list(range(n - 1, hi, -1)) + list(range(lo)):
         order[[swaps[j], j]] = order[[j, swaps[j]]]
-    transform = np.zeros((n, n))
-    transform[order, np.arange(n)] = scale
-    return balanced, transform
+    return balanced, order, scale
 
 
 _GEBAL = scipy.linalg.get_lapack_funcs("gebal", (np.zeros(1),))
 
 
 def overlapping(values: np.ndarray, errors: np.ndarray) -> np.ndarray:
-    """(N, N) mask of the pairs of roots whose error disks overlap, |s_i - s_j| <= e_i + e_j: roots
-    the solve cannot tell apart (every root overlaps itself)."""
+    """(..., N, N) mask of the pairs of roots whose error disks overlap, |s_i - s_j| <= e_i + e_j:
+    roots the solve cannot tell apart (every root overlaps itself); values, errors (..., N)."""
     with np.errstate(invalid="ignore"):  # infinite errors (a defective solve): inf - inf
-        return np.abs(values[:, None] - values[None, :]) <= errors[:, None] + errors[None, :]
+        return np.abs(values[..., :, None] - values[..., None, :]) <= errors[..., :, None] + errors[..., None, :]
 
 
 def growth_margins(values: np.ndarray, errors: np.ndarray) -> np.ndarray:
