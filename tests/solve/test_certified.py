@@ -35,6 +35,21 @@ def test_two_real_roots_crossing_zero_inside_one_interval_are_both_counted():
     assert np.sign(np.linalg.det(matrix.at(150.0))) == np.sign(np.linalg.det(matrix.at(160.0)))
 
 
+def test_a_root_crossing_below_the_located_one_comes_first():
+    # y'' + d y' + k(U) y = 0 on two DOFs, each with a real root crossing zero exactly where its k
+    # does: k_a = -3 (U - 46) rises straight through 46 m/s (its secant over 40-60 m/s crosses
+    # first, and it is the root located), k_b = 0.3 (U - 44)(U - 76) levels off (slope 0 at 60 m/s,
+    # so it is not located) yet crosses at 44 m/s. The bounds cannot clear b below 46 m/s, and the
+    # interval below is searched in turn: divergence at 44 m/s, not 46.
+    s = SecondOrderSystem(np.eye(2), 0, ["a", "b"])
+    s.add(Power(0), stiffness=np.diag([3.0 * 46.0, 0.3 * 44.0 * 76.0]), damping=30.0 * np.eye(2))
+    s.add(Power(1), stiffness=np.diag([-3.0, -0.3 * 120.0]))
+    s.add(Power(2), stiffness=np.diag([0.0, 0.3]))
+    found = CertifiedSearch(s.state_matrix(), np.arange(0.0, 201.0, 20.0), TOLERANCE).run()
+    assert abs(found.divergence.speed - 44.0) <= TOLERANCE
+    assert found.flutter is None
+
+
 def test_a_hump_between_evaluated_speeds_is_bounded_and_found():
     # zeta(U) = c (U - 44)(U - 45), omega = 10 rad/s: unstable only from 44 to 45 m/s, inside the
     # interval 40-60 m/s whose ends are both stable. The damping's curvature, known exactly
