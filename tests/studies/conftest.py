@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import signal
 from pathlib import Path
 
 import pytest
@@ -10,6 +11,13 @@ import pytest
 import dpflutter
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "p2006t.yaml"
+
+# The Ctrl-C tests send SIGINT to the processes they start, as a terminal would. A shell that runs
+# the suite in the background (``cmd &`` without job control, nohup) starts it with SIGINT ignored,
+# and an ignored signal stays ignored in every child: those commands would never see the Ctrl-C.
+# A handled signal is reset to its default in a child at exec, so handling it here restores it.
+if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")
