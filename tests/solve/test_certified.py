@@ -81,6 +81,21 @@ def test_a_pair_that_meets_the_real_axis_and_diverges_inside_one_interval_is_fou
     assert abs(found.divergence.speed - 45.0) <= TOLERANCE
 
 
+def test_a_pair_that_diverges_below_the_located_root_comes_first():
+    # The pair of the test above (divergence at 45 m/s, complex and stable at 40 and 60 m/s) beside
+    # a real root rising straight through 50 m/s (k = -3 (U - 50), damping 30): only the real root
+    # grows at 60 m/s and is located; the pair's damping bound below 50 m/s is -1, but it may meet
+    # the real axis there and part into m +- sqrt(-(Im s)^2): its bound plus sqrt(-q_min) does not
+    # clear it, and the interval below is searched: divergence at 45 m/s, not 50.
+    q = 0.1
+    s = SecondOrderSystem(np.eye(2), 0, ["x", "y"])
+    s.add(Power(0), stiffness=np.diag([q * 45.0 * 47.0, 3.0 * 50.0]), damping=np.diag([2.0, 30.0]))
+    s.add(Power(1), stiffness=np.diag([-q * 92.0, -3.0]))
+    s.add(Power(2), stiffness=np.diag([q, 0.0]))
+    found = CertifiedSearch(s.state_matrix(), np.arange(0.0, 201.0, 20.0), TOLERANCE).run()
+    assert abs(found.divergence.speed - 45.0) <= TOLERANCE
+
+
 def test_a_root_above_the_frequency_limit_is_outside_the_model():
     # x'' + (c0 - c1 U) x' + k x = 0 at 100 rad/s flutters at 100 m/s; with a limit of 50 rad/s it
     # is not an onset, and its growth is reported as outside the model.

@@ -339,8 +339,8 @@ class CertifiedSearch:
             return found
         others = np.ones(bounds.left.size, dtype=bool)
         others[m] = False
-        below = _two_sided(r0[others], r1[others], bounds.slopes0[others], bounds.slopes1[others],
-                           bounds.curvature[others], h, lo - u0) - bounds.threshold[others]
+        below = (_two_sided(r0[others], r1[others], bounds.slopes0[others], bounds.slopes1[others],
+                            bounds.curvature[others], h, lo - u0) - bounds.threshold[others] + bounds.parting[others])
         if np.all(_finite(below) <= 0) and not np.any(bounds.lone > 0):
             return found
         return self._visit(kind, u0, lo) or found
@@ -455,7 +455,7 @@ class Bounds:
     inside and part into two real roots m +- sqrt(-q): q = (Im s)^2 is smooth through the meeting
     point (it is -(s1 - s2)^2 / 4, where Im s has a square-root branch), so its lower bound q_min by
     the same quadratic bound says whether it can, and the real roots' damping is then at most the
-    pair's bound plus sqrt(-q_min) (``split``). A root left unmatched (a pair meeting or leaving the
+    pair's bound plus sqrt(-q_min) (``parting``). A root left unmatched (a pair meeting or leaving the
     real axis between the snapshots' roots) is bounded by its own end's bound alone, over the whole
     interval (``lone``). A defective root (infinite slope) is unbounded.
     """
@@ -481,7 +481,7 @@ class Bounds:
         q_min = np.where(np.isnan(q_min), -np.inf, q_min)
         tolerance = np.maximum(a.real_tolerance[i], b.real_tolerance[j])
         self.meets_axis = ~a.real[i] & ~b.real[j] & (q_min <= tolerance**2)
-        self.split = self.growth + np.sqrt(np.maximum(0.0, -q_min))
+        self.parting = np.sqrt(np.maximum(0.0, -q_min))  # what parting into m +- sqrt(-q) adds
         self.in_range = q_min <= limit**2  # its frequency may fall within the limit inside
         self.lone = {}
         for end, s, used in (("a", a, i), ("b", b, j)):
@@ -495,24 +495,27 @@ class Bounds:
         a, b, i, j, limit = self.a, self.b, self.left, self.right, self.limit
         at_ends = a.of_kind(kind, limit)[i] | b.of_kind(kind, limit)[j]
         complex_inside = ~a.real[i] & ~b.real[j] & self.in_range
+        parting = self.meets_axis if kind != "flutter" else np.zeros_like(self.meets_axis)
         if kind == "divergence":
-            relevant, growth = at_ends | self.meets_axis, np.where(self.meets_axis, self.split, self.growth)
+            relevant = at_ends | self.meets_axis
         elif kind == "flutter":
-            relevant, growth = at_ends | complex_inside, self.growth
+            relevant = at_ends | complex_inside
         else:
             relevant = at_ends | complex_inside | self.meets_axis
-            growth = np.where(self.meets_axis, self.split, self.growth)
+        extra = np.where(parting, self.parting, 0.0)
         lone = [bound[s.of_kind(kind, limit)[index]] for s, index, bound in self.lone.values()]
         return KindBounds(i[relevant], j[relevant], self.slopes0[relevant], self.slopes1[relevant],
-                          self.curvature[relevant], self.threshold[relevant], growth[relevant],
-                          np.concatenate(lone))
+                          self.curvature[relevant], self.threshold[relevant], (self.growth + extra)[relevant],
+                          extra[relevant], np.concatenate(lone))
 
 
 @dataclass(frozen=True)
 class KindBounds:
     """:class:`Bounds` of the roots that may be of one kind inside an interval: matched roots'
     indices at both ends, end slopes of the damping (1/s per m/s), curvature bound K, growth
-    threshold (1/s) and bound above it (``paired``), and the unmatched roots' bounds (``lone``)."""
+    threshold (1/s) and bound above it (``paired``), of which ``parting`` (1/s) is what a pair that
+    may part into two real roots inside adds (sqrt(-q_min), else 0), and the unmatched roots'
+    bounds (``lone``)."""
 
     left: np.ndarray
     right: np.ndarray
@@ -521,6 +524,7 @@ class KindBounds:
     curvature: np.ndarray
     threshold: np.ndarray
     paired: np.ndarray
+    parting: np.ndarray
     lone: np.ndarray
 
     def any(self) -> bool:
