@@ -79,8 +79,8 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
 
     certified = problem.certified.get(float(speeds[-1]))
     if certified is None:
-        _, certified = certified_onsets(problem.matrix, grid, model.analysis.speed_tolerance,
-                                        problem.frequency_limit, solved=problem.solved_spectra)
+        _, certified, _ = certified_onsets(problem.matrix, grid, model.analysis.speed_tolerance,
+                                           problem.frequency_limit, solved=problem.solved_spectra)
     reused = dict(problem.solved_spectra)  # a fast search's, taken: not kept with the result (result.problem)
     problem.solved_spectra.clear()
     known = spectra(problem.matrix, grid[1:], advance if progress is not None else None, known=reused)

@@ -495,14 +495,13 @@ class Bounds:
         a, b, i, j, limit = self.a, self.b, self.left, self.right, self.limit
         at_ends = a.of_kind(kind, limit)[i] | b.of_kind(kind, limit)[j]
         complex_inside = ~a.real[i] & ~b.real[j] & self.in_range
-        parting = self.meets_axis if kind != "flutter" else np.zeros_like(self.meets_axis)
         if kind == "divergence":
             relevant = at_ends | self.meets_axis
         elif kind == "flutter":
             relevant = at_ends | complex_inside
         else:
             relevant = at_ends | complex_inside | self.meets_axis
-        extra = np.where(parting, self.parting, 0.0)
+        extra = np.where(self.meets_axis & (kind != "flutter"), self.parting, 0.0)  # a pair may part into real roots
         lone = [bound[s.of_kind(kind, limit)[index]] for s, index, bound in self.lone.values()]
         return KindBounds(i[relevant], j[relevant], self.slopes0[relevant], self.slopes1[relevant],
                           self.curvature[relevant], self.threshold[relevant], (self.growth + extra)[relevant],

@@ -51,10 +51,7 @@ def first_onsets(
     one divergence, located to ``tolerance`` m/s) and the certified search's result. solved: filled
     with the spectra at the coarse speeds, by speed (m/s), for a sweep of the same matrix to take.
     """
-    grid, certified = certified_onsets(matrix, speeds, tolerance, limit, stride)
-    known = _spectra(matrix, grid, certified)
-    if solved is not None:
-        solved.update(zip(grid[1:].tolist(), known))
+    grid, certified, known = certified_onsets(matrix, speeds, tolerance, limit, stride, solved)
     tracked = track(matrix, grid, start, start_vectors, budget=SEARCH_BUDGET, known=known)
     onsets = [crossing(o, grid, tracked) for o in (certified.flutter, certified.divergence) if o is not None]
     return grid, tracked, onsets, certified
@@ -67,19 +64,16 @@ def certified_onsets(
     limit: float = np.inf,
     stride: int = COARSE_STRIDE,
     solved: dict[float, Spectrum] | None = None,
-) -> tuple[np.ndarray, Certified]:
-    """The coarse grid of ``speeds`` (m/s) and the certified search's result over it, without
-    tracking (:func:`first_onsets`' arguments)."""
+) -> tuple[np.ndarray, Certified, list[Spectrum]]:
+    """The coarse grid of ``speeds`` (m/s), the certified search's result over it and the
+    tracking's spectra at the coarse speeds after the first, from its snapshots (also put into
+    ``solved``, when given); no tracking (:func:`first_onsets`' arguments)."""
     grid = coarse_grid(np.asarray(speeds, dtype=float), stride)
     certified = CertifiedSearch(matrix, grid, tolerance, limit).run()
+    known = [spectrum(certified.evaluated[float(u)], float(r)) for u, r in zip(grid[1:], matrix.rounding(grid[1:]))]
     if solved is not None:
-        solved.update(zip(grid[1:].tolist(), _spectra(matrix, grid, certified)))
-    return grid, certified
-
-
-def _spectra(matrix: ParametricMatrix, grid: np.ndarray, certified: Certified) -> list[Spectrum]:
-    """The tracking's spectra at the coarse speeds after the first, from the search's snapshots."""
-    return [spectrum(certified.evaluated[float(u)], float(r)) for u, r in zip(grid[1:], matrix.rounding(grid[1:]))]
+        solved.update(zip(grid[1:].tolist(), known))
+    return grid, certified, known
 
 
 def spectrum(snapshot: Snapshot, rounding: float) -> Spectrum:
