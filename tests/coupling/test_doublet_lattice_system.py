@@ -111,3 +111,22 @@ def test_mach_interpolation_between_lattice_solutions():
         exact = -0.5 * air_density(model) * speed**2 * lattice_fit(lattice, speed / a).matrices[0][2:, 2:]
         tolerance = 1e-12 if speed == 300.0 else 1e-3  # the last node is the top of the range
         assert np.abs(k_air - exact).max() <= tolerance * np.abs(exact).max(), speed
+
+
+def test_reduced_basis_keeps_only_the_driven_lag_states():
+    """On 12 in-vacuo modes the lattice's 3 lag vectors of all free (uz, ry) are driven by S Phi
+    of rank <= 12: the undriven ones are dropped (exactly: tests/solve/test_reduction.py), and the
+    search finds the same critical speeds as with every lag state (the speed tolerance: both
+    searches locate to a fraction of it, on different snapshot speeds)."""
+    from dpflutter.analysis import Problem, search
+
+    model = p2006t(SMALL)
+    model = model.model_copy(update={"analysis": model.analysis.model_copy(update={"reduced_modes": 12})})
+    compressed = Problem(model, "coupled")
+    every = Problem(model, "coupled")
+    every.__dict__["lag_basis"] = None
+    assert compressed.solver_system.n_lag < every.solver_system.n_lag == compressed.system.n_lag
+    a, b = search(compressed).summary(), search(every).summary()
+    assert a["critical_type"] == b["critical_type"]
+    for key in ("critical_speed", "flutter_speed", "divergence_speed"):
+        assert abs(a[key] - b[key]) <= model.analysis.speed_tolerance, key

@@ -133,10 +133,16 @@ def lift(small: Problem, large: Problem, vector: np.ndarray) -> np.ndarray:
     """A state vector of the small basis in the coordinates of the large one (same in-vacuo modes).
 
     States are [q, q', z]: the small basis's first n modes are the large one's first n; the full
-    order's coordinates are the modes' shapes times their amplitudes.
+    order's coordinates are the modes' shapes times their amplitudes; compressed lag states
+    (:func:`dpflutter.solve.reduction.lag_basis`) are expanded to the assembled system's and
+    taken to the large basis's (whose driven lag states include the small one's).
     """
     ns, nl = small.solver_system.n, large.solver_system.n
     eta, rate, lag = vector[:ns], vector[ns : 2 * ns], vector[2 * ns :]
+    if small.solver_system.lag_expansion is not None:
+        lag = small.solver_system.lag_expansion @ lag
+    if large.solver_system.lag_expansion is not None:
+        lag = large.solver_system.lag_expansion.T @ lag
     if large.basis_size is None:
         shapes = large.vacuum_modes.shapes[:, :ns]
         return np.concatenate([shapes @ eta, shapes @ rate, lag])

@@ -134,10 +134,19 @@ class Problem:
         size = self.basis_size
         if size is None or size >= self.system.n:
             return system
-        from dpflutter.solve.reduction import modal_reduction
+        from dpflutter.solve.reduction import modal_reduction, on_lag_basis
 
         modes = self.vacuum_modes
-        return modal_reduction(system, modes.shapes, size, modes.left)
+        return on_lag_basis(modal_reduction(system, modes.shapes, size, modes.left), self.lag_basis)
+
+    @cached_property
+    def lag_basis(self) -> np.ndarray | None:
+        """The lag states that the motion on the reduced basis drives (:func:`dpflutter.solve.reduction.lag_basis`,
+        of this problem's own system; the same for every system put on this basis); None: all of them."""
+        from dpflutter.solve.reduction import lag_basis, modal_reduction
+
+        modes = self.vacuum_modes
+        return lag_basis(modal_reduction(self.system, modes.shapes, self.basis_size, modes.left))
 
     @cached_property
     def matrix(self) -> ParametricMatrix:

@@ -240,6 +240,9 @@ class SecondOrderSystem:
     #: the system was projected (constraints, reduced basis); None: they are the physical ones.
     expansion: np.ndarray | None = None
     physical_labels: list[str] | None = None
+    #: (n_lag of the assembled system, n_lag) map from these lag states to the assembled system's
+    #: when they were compressed (:func:`dpflutter.solve.reduction.lag_basis`); None: the same.
+    lag_expansion: np.ndarray | None = None
 
     def __post_init__(self):
         if self.physical_labels is None:
@@ -290,7 +293,8 @@ class SecondOrderSystem:
         mass (structural mass: ``change`` carries no air) and to its terms; this one is left as it is."""
         vacuum = None if self.vacuum_mass is None else self.vacuum_mass + change.mass
         out = SecondOrderSystem(self.mass + change.mass, self.n_lag, self.labels, vacuum_mass=vacuum,
-                                expansion=self.expansion, physical_labels=self.physical_labels)
+                                expansion=self.expansion, physical_labels=self.physical_labels,
+                                lag_expansion=self.lag_expansion)
         for term in self.terms + change.terms:
             out.add(term.coefficient, **term.blocks())
         return out
@@ -299,7 +303,8 @@ class SecondOrderSystem:
         """A new system: ``factor`` times this one's mass and every block (same coordinates)."""
         vacuum = None if self.vacuum_mass is None else factor * self.vacuum_mass
         out = SecondOrderSystem(factor * self.mass, self.n_lag, self.labels, vacuum_mass=vacuum,
-                                expansion=self.expansion, physical_labels=self.physical_labels)
+                                expansion=self.expansion, physical_labels=self.physical_labels,
+                                lag_expansion=self.lag_expansion)
         for term in self.terms:
             out.add(term.coefficient, **{name: factor * block for name, block in term.blocks().items()})
         return out
@@ -325,7 +330,8 @@ class SecondOrderSystem:
         """A new system of the differences: this one's mass and blocks less ``other``'s (the same
         coordinates and lag states), e.g. the change of a system when a model field changes."""
         out = SecondOrderSystem(self.mass - other.mass, self.n_lag, self.labels,
-                                expansion=self.expansion, physical_labels=self.physical_labels)
+                                expansion=self.expansion, physical_labels=self.physical_labels,
+                                lag_expansion=self.lag_expansion)
         for term in self.terms:
             out.add(term.coefficient, **term.blocks())
         for term in other.terms:

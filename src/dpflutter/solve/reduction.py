@@ -11,6 +11,12 @@ No symmetry is assumed: K may be non-symmetric (the finite-volume beam), so Phi^
 diagonal even on in-vacuo modes; with the left modes Psi the projection Psi^T (.) Phi is used
 instead (Petrov-Galerkin), which keeps the reduced in-vacuo problem exactly diagonal. The truncation error is not assumed
 small: measure it against the full model (tests/solve/test_reduction.py, docs/performance.md).
+
+On a reduced basis the lag states can outnumber what the motion drives: the doublet lattice's
+z_l' = S q' - gamma_l (U / b) z_l has one lag vector per pole of the size of u = S q (all free
+nodal plunges and twists), driven by S Phi of rank r (the modes). :func:`lag_basis` keeps the
+driven part of each group of lag states that decay alike and :func:`on_lag_basis` drops the rest,
+exactly (see there).
 Nothing here knows about wings.
 """
 
@@ -18,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from dpflutter.solve.parametric import SecondOrderSystem
+from dpflutter.solve.parametric import Power, SecondOrderSystem
 
 #: Which side(s) of each block the basis multiplies: "l" Phi^T on the left, "r" Phi on the right.
 _SIDES = {
@@ -44,7 +50,7 @@ def project(system: SecondOrderSystem, left: np.ndarray, right: np.ndarray, labe
         both(system.mass), system.n_lag, labels,
         vacuum_mass=both(system.vacuum_mass),
         expansion=right if system.expansion is None else system.expansion @ right,
-        physical_labels=system.physical_labels,
+        physical_labels=system.physical_labels, lag_expansion=system.lag_expansion,
     )
     for term in system.terms:
         blocks = {}
@@ -75,3 +81,64 @@ def modal_reduction(system: SecondOrderSystem, shapes: np.ndarray, n: int, left:
     phi = shapes[:, :n]
     psi = phi if left is None else left[:, :n]
     return project(system, psi, phi, [f"mode{i + 1}" for i in range(n)])
+
+
+def lag_basis(system: SecondOrderSystem) -> np.ndarray | None:
+    """W (n_lag, m), orthonormal columns, m < n_lag: the lag states that the motion drives, or
+    None when all are (or the lag equations are not of the form below).
+
+    A group G of lag states that decay alike, z_G' = sum_t U^p_t (Zq_t q + Zv_t q')_G + lambda(U) z_G
+    with lambda(U) = sum_t d_t U^p_t (every term's lag_decay diagonal, d_t on G, p_t >= 0,
+    d_t <= 0), has z_G = W_G w + v: w' = W_G^T (inputs) + lambda w carries the motion and v' =
+    lambda v is driven by nothing. The state matrix is then block triangular: its eigenvalues
+    are those of the system on w and lambda(U) <= 0 for U >= 0 (|G| - m_G times), a decaying
+    root that never grows; the eigenvectors of the others have v = 0. So dropping v is exact.
+    W_G spans the inputs [Zq_t, Zv_t]_G of all terms: their left singular vectors above the
+    rank tolerance max(shape) eps s_max of numpy.linalg.matrix_rank (a direction below it is
+    driven by less than rounding).
+    """
+    m = system.n_lag
+    decays = [(t.coefficient, t.lag_decay) for t in system.terms if t.lag_decay is not None]
+    if m == 0 or not decays:
+        return None
+    for coefficient, d in decays:
+        diagonal = np.diag(d)
+        if not isinstance(coefficient, Power) or coefficient.p < 0 or np.any(d != np.diag(diagonal)) or np.any(diagonal > 0):
+            return None
+    keys = np.stack([np.diag(d) for _, d in decays], axis=1)  # (n_lag, terms)
+    inputs = np.hstack([b for t in system.terms for b in (t.lag_from_q, t.lag_from_rate) if b is not None]
+                       or [np.zeros((m, 0))])
+    _, group = np.unique(keys, axis=0, return_inverse=True)
+    columns = []
+    for g in range(group.max() + 1):
+        rows = np.flatnonzero(group.ravel() == g)
+        u, s, _ = np.linalg.svd(inputs[rows], full_matrices=False)
+        rank = int(np.sum(s > max(inputs[rows].shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)))
+        block = np.zeros((m, rank))
+        block[rows] = u[:, :rank]
+        columns.append(block)
+    basis = np.hstack(columns)
+    return None if basis.shape[1] == m else basis
+
+
+def on_lag_basis(system: SecondOrderSystem, basis: np.ndarray | None) -> SecondOrderSystem:
+    """The system with its lag states z = basis @ w (:func:`lag_basis`), their equations
+    premultiplied by basis^T; unchanged for None."""
+    if basis is None:
+        return system
+    out = SecondOrderSystem(system.mass, basis.shape[1], system.labels, vacuum_mass=system.vacuum_mass,
+                            expansion=system.expansion, physical_labels=system.physical_labels,
+                            lag_expansion=basis if system.lag_expansion is None else system.lag_expansion @ basis)
+    sides = {"lag_coupling": "r", "lag_from_q": "l", "lag_from_rate": "l", "lag_decay": "lr"}
+    for term in system.terms:
+        blocks = term.blocks()
+        for name, side in sides.items():
+            if name in blocks:
+                block = blocks[name]
+                if "l" in side:
+                    block = basis.T @ block
+                if "r" in side:
+                    block = block @ basis
+                blocks[name] = block
+        out.add(term.coefficient, **blocks)
+    return out
