@@ -26,6 +26,7 @@ import numpy as np
 
 import dpflutter
 from dpflutter.aero import lattice_tables as tables
+from dpflutter.analysis.basis import prepare
 from dpflutter.coupling.system import build_system, wing_lattice, wing_structure
 from dpflutter.model.schema import Model
 
@@ -212,9 +213,13 @@ def cost(repeat: int = 3) -> None:
     system = build_system(model)
     print(f"P2006T lattice: {lattice.size} panels on the half-wing ({lattice.nodes} volumes x {lattice.spanwise} x "
           f"{lattice.chordwise}), {2 * lattice.size} with the image; load {os.getloadavg()[0]:.2f}; best of {repeat}")
-    strip = build_system(dpflutter.load_model(ROOT / "examples/p2006t.yaml"))
+    strip_model = dpflutter.load_model(ROOT / "examples/p2006t.yaml")
+    strip = build_system(strip_model)
     for name, s in (("lattice", system), ("strip", strip)):
         print(f"full state, {name}: {2 * s.n + s.n_lag} ({s.n} coordinates, {s.n_lag} lag states)")
+    for name, m in (("lattice", model), ("strip", strip_model)):
+        s = prepare(m, "coupled")[0].solver_system
+        print(f"chosen reduced basis, {name}: state {2 * s.n + s.n_lag} ({s.n} modes, {s.n_lag} lag states)")
     best = {name: min(times) for name, times in runs.items()}
     for name, (wall, cpu) in best.items():
         print(f"{name:22s} wall {wall:6.2f} s  CPU {cpu:6.2f} s  ratio to strip {wall / best['strip'][0]:.2f}")

@@ -2,7 +2,7 @@
 
 ``analysis.reduced_modes: auto`` (the default) analyses on the first n in-vacuo modes of the
 structure (Petrov-Galerkin projection on the right and left modes, :mod:`dpflutter.solve.reduction`;
-the Wagner lag states are kept whole). n starts at the tracked modes plus MARGIN_MODES and is
+the lag states that the modes drive are kept). n starts at the tracked modes plus MARGIN_MODES and is
 doubled, up to full order, until the first flutter and divergence onsets of a size are
 confirmed on the next size within BASIS_SHARE of ``analysis.speed_tolerance`` (:func:`confirmed`: each onset
 refined again on the larger basis, and no growing root of the larger basis below the first

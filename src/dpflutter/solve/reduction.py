@@ -2,7 +2,7 @@
 
 With q = Phi eta (Phi: n x r, typically the first r in-vacuo modes), every equation of
 M q'' + C(U) q' + K(U) q = B(U) z is premultiplied by Phi^T (Galerkin projection) and the lag
-equations z' = Zq q + Zv q' + Zz z take q = Phi eta; the lag states z are kept in full:
+equations z' = Zq q + Zv q' + Zz z take q = Phi eta; the lag states z are kept (but see :func:`lag_basis`):
 
     M_r = Phi^T M Phi,  C_r = Phi^T C Phi,  K_r = Phi^T K Phi,  B_r = Phi^T B,
     Zq_r = Zq Phi,  Zv_r = Zv Phi,  Zz_r = Zz.
