@@ -2,8 +2,12 @@
 
 The aerodynamic influence coefficients are PanelAero's (DLR, BSD-3; Voss, its ``DLM`` and
 ``VLM`` modules): the vortex lattice for the steady part and Rodden's doublet-lattice kernel
-(parabolic approximation, Rodden, Giesing & Kalman 1971) for the oscillatory increment, so that
-at k = 0 the lattice is exactly PanelAero's VLM. Time dependence exp(i omega t); PanelAero's
+for the oscillatory increment, so that at k = 0 the lattice is exactly PanelAero's VLM. The
+kernel's spanwise variation along each doublet line is approximated by a quartic (KERNEL_METHOD;
+Rodden, Taylor & McIntosh, J. Aircraft 35(5), 1998, MSC Nastran's QUARTICDLM), not the parabola
+of Rodden, Giesing & Kalman (1971), whose error grows with the boxes' span-to-chord ratio: on the
+slender HALE wing one panel a volume (ratio 6) gives a flutter speed 10 % low with the parabola,
+2 % with the quartic (docs/validation.md, lattice convergence). Time dependence exp(i omega t); PanelAero's
 frequency is k = omega / U in 1/m, not the reduced frequency omega b / U.
 
 Lattice: the planform of :func:`dpflutter.coupling.system.wing_planform` (x aft from the elastic
@@ -35,6 +39,9 @@ from functools import cached_property
 import numpy as np
 
 from dpflutter.aero.lifting_surface import Planform
+
+#: PanelAero's approximation of the doublet-lattice kernel along a doublet line (module docstring).
+KERNEL_METHOD = "quartic"
 
 
 def _panelaero():
@@ -170,7 +177,7 @@ def _kernels(dlm, grid: dict, mach: float, frequencies: list[float]) -> list[np.
     """PanelAero's unsteady increments of the AIC matrix at each of ``frequencies`` (1/m), in order."""
     def one(k: float) -> np.ndarray:
         with np.errstate(all="ignore"):  # per thread: NumPy's error state is thread-local
-            return dlm.calc_Ajj(_copy(grid), mach, k)
+            return dlm.calc_Ajj(_copy(grid), mach, k, method=KERNEL_METHOD)
 
     workers = min(len(frequencies), os.cpu_count() or 1)
     if workers <= 1:

@@ -14,7 +14,7 @@ from importlib.metadata import version
 
 import numpy as np
 
-from dpflutter.aero.doublet_lattice import WingLattice
+from dpflutter.aero.doublet_lattice import KERNEL_METHOD, WingLattice
 from dpflutter.aero.lifting_surface import Planform
 from dpflutter.aero.rational import RationalFit, lag_poles, roger_fit
 from dpflutter.io.cache import cached
@@ -38,7 +38,7 @@ def lattice_tables(lattice: WingLattice, mach: float, frequencies: tuple[float, 
     """Q(i k) at the reduced ``frequencies``, (len, 2 nodes, 2 nodes) complex
     (:meth:`WingLattice.generalised_forces`); cached on disk and in memory. Not modified by the callers."""
     p = lattice.planform
-    key = (version("panelaero"), p.stations, p.leading_edge, p.chord, lattice.bounds, tuple(lattice.edges.tolist()),
+    key = (version("panelaero"), KERNEL_METHOD, p.stations, p.leading_edge, p.chord, lattice.bounds, tuple(lattice.edges.tolist()),
            lattice.chordwise, float(mach), tuple(float(k) for k in frequencies))
     b = reference_semichord(p)
     table = cached("doublet-lattice", key, lambda: {"q": lattice.generalised_forces(mach, np.asarray(frequencies) / b)})["q"]
