@@ -124,7 +124,7 @@ def test_reduced_basis_keeps_only_the_driven_lag_states():
     model = model.model_copy(update={"analysis": model.analysis.model_copy(update={"reduced_modes": 12})})
     compressed = Problem(model, "coupled")
     every = Problem(model, "coupled")
-    every.__dict__["lag_basis"] = None
+    every.__dict__["_own_projection"] = (every._own_projection[0], None)  # the projection with every lag state
     assert compressed.solver_system.n_lag < every.solver_system.n_lag == compressed.system.n_lag
     a, b = search(compressed).summary(), search(every).summary()
     assert a["critical_type"] == b["critical_type"]

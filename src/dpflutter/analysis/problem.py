@@ -122,31 +122,53 @@ class Problem:
 
     @cached_property
     def solver_system(self) -> SecondOrderSystem:
-        """The system the solvers use: the full one, or its projection on :attr:`basis_size` modes."""
-        return self.on_solver_basis(self.system)
+        """The system the solvers use: the full one, or its projection on :attr:`basis_size` modes
+        with the lag states that those modes drive (:attr:`lag_basis`)."""
+        if not self._reduces:
+            return self.system
+        from dpflutter.solve.reduction import on_lag_basis
+
+        return on_lag_basis(*self._own_projection)
 
     def on_solver_basis(self, system: SecondOrderSystem) -> SecondOrderSystem:
         """``system`` (in the coordinates of :attr:`system`, e.g. a changed model's) on this problem's solver basis.
 
         The basis is this problem's, not one found again for ``system``: a reduced model's eigenvalues
         depend on its basis, so differences of state matrices need one fixed basis (docs/theory.md, sec. 8).
+        The same holds for the lag states kept (:attr:`lag_basis`).
         """
-        size = self.basis_size
-        if size is None or size >= self.system.n:
+        if not self._reduces:
             return system
-        from dpflutter.solve.reduction import modal_reduction, on_lag_basis
+        if system is self.system:
+            return self.solver_system
+        from dpflutter.solve.reduction import on_lag_basis
+
+        return on_lag_basis(self._on_modes(system), self.lag_basis)
+
+    @property
+    def lag_basis(self) -> np.ndarray | None:
+        """The lag states that the motion on the reduced basis drives (:func:`dpflutter.solve.reduction.lag_basis`
+        of this problem's own system; the same for every system put on this basis); None: all of them."""
+        return self._own_projection[1] if self._reduces else None
+
+    @property
+    def _reduces(self) -> bool:
+        size = self.basis_size
+        return size is not None and size < self.system.n
+
+    def _on_modes(self, system: SecondOrderSystem) -> SecondOrderSystem:
+        from dpflutter.solve.reduction import modal_reduction
 
         modes = self.vacuum_modes
-        return on_lag_basis(modal_reduction(system, modes.shapes, size, modes.left), self.lag_basis)
+        return modal_reduction(system, modes.shapes, self.basis_size, modes.left)
 
     @cached_property
-    def lag_basis(self) -> np.ndarray | None:
-        """The lag states that the motion on the reduced basis drives (:func:`dpflutter.solve.reduction.lag_basis`,
-        of this problem's own system; the same for every system put on this basis); None: all of them."""
-        from dpflutter.solve.reduction import lag_basis, modal_reduction
+    def _own_projection(self) -> tuple[SecondOrderSystem, np.ndarray | None]:
+        """This problem's system on the modes, all lag states kept, and its driven lag states."""
+        from dpflutter.solve.reduction import lag_basis
 
-        modes = self.vacuum_modes
-        return lag_basis(modal_reduction(self.system, modes.shapes, self.basis_size, modes.left))
+        projected = self._on_modes(self.system)
+        return projected, lag_basis(projected)
 
     @cached_property
     def matrix(self) -> ParametricMatrix:

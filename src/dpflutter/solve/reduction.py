@@ -105,20 +105,30 @@ def lag_basis(system: SecondOrderSystem) -> np.ndarray | None:
         diagonal = np.diag(d)
         if not isinstance(coefficient, Power) or coefficient.p < 0 or np.any(d != np.diag(diagonal)) or np.any(diagonal > 0):
             return None
-    keys = np.stack([np.diag(d) for _, d in decays], axis=1)  # (n_lag, terms)
     inputs = np.hstack([b for t in system.terms for b in (t.lag_from_q, t.lag_from_rate) if b is not None]
                        or [np.zeros((m, 0))])
-    _, group = np.unique(keys, axis=0, return_inverse=True)
-    columns = []
-    for g in range(group.max() + 1):
-        rows = np.flatnonzero(group.ravel() == g)
+    if inputs.shape[1] >= m and _rank(inputs) == m:
+        return None  # independent rows: every group's rows are independent too, every lag state driven
+    keys = np.stack([np.diag(d) for _, d in decays], axis=1)  # (n_lag, terms)
+    _, group, sizes = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    group = group.ravel()
+    lone = sizes[group] == 1  # a lag state alone in its group is driven unless its inputs are zero
+    singles = np.flatnonzero(lone & np.any(inputs != 0, axis=1))
+    columns = [np.eye(m)[:, singles]]
+    for g in np.flatnonzero(sizes > 1):
+        rows = np.flatnonzero(group == g)
         u, s, _ = np.linalg.svd(inputs[rows], full_matrices=False)
-        rank = int(np.sum(s > max(inputs[rows].shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)))
-        block = np.zeros((m, rank))
-        block[rows] = u[:, :rank]
+        block = np.zeros((m, _rank(inputs[rows], s)))
+        block[rows] = u[:, : block.shape[1]]
         columns.append(block)
     basis = np.hstack(columns)
     return None if basis.shape[1] == m else basis
+
+
+def _rank(matrix: np.ndarray, singular: np.ndarray | None = None) -> int:
+    """numpy.linalg.matrix_rank's rank: singular values above max(shape) eps s_max."""
+    s = np.linalg.svd(matrix, compute_uv=False) if singular is None else singular
+    return int(np.sum(s > max(matrix.shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)))
 
 
 def on_lag_basis(system: SecondOrderSystem, basis: np.ndarray | None) -> SecondOrderSystem:
