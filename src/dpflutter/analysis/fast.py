@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from dpflutter.analysis.basis import prepare
@@ -10,27 +12,37 @@ from dpflutter.analysis.result import FlutterResult
 from dpflutter.analysis.sweep import result, sweep_speeds, tracking_grid
 from dpflutter.analysis.threads import small_problem_threads
 from dpflutter.model.schema import Model
-from dpflutter.solve.search import first_onsets
+from dpflutter.solve.search import certified_onsets, crossing, first_onsets
 
 
 @small_problem_threads
-def search(problem: Problem, speeds: np.ndarray | None = None) -> FlutterResult:
+def search(problem: Problem, speeds: np.ndarray | None = None, curves: bool = True) -> FlutterResult:
     """The certified first flutter and divergence onsets only, on a coarse grid (:mod:`dpflutter.solve.search`).
 
     The coarse grid covers 0 m/s to the top speed like :func:`dpflutter.analysis.solve`'s; the
     result's speeds and roots are the coarse grid's within the requested range; its crossings
-    are the first onset of each kind, located to the model's speed tolerance.
+    are the first onset of each kind, located to the model's speed tolerance. curves: False
+    leaves the roots out (no tracking: shape (speeds, 0)) and the crossings' modes unnumbered;
+    the onsets, their shapes and names are the same (a design study's critical speeds).
     """
     model = problem.model
     speeds = sweep_speeds(model) if speeds is None else np.asarray(speeds, dtype=float)
-    start = problem.start
-    grid, tracked, onsets, certified = first_onsets(
-        problem.matrix, tracking_grid(speeds)[0], start.roots, start.vectors, model.analysis.speed_tolerance,
-        problem.frequency_limit, solved=problem.solved_spectra,
-    )
+    grid_speeds, tolerance = tracking_grid(speeds)[0], model.analysis.speed_tolerance
+    if curves:
+        start = problem.start
+        grid, tracked, onsets, certified = first_onsets(
+            problem.matrix, grid_speeds, start.roots, start.vectors, tolerance, problem.frequency_limit,
+            solved=problem.solved_spectra,
+        )
+        roots = tracked.roots
+    else:
+        grid, certified, _ = certified_onsets(problem.matrix, grid_speeds, tolerance, problem.frequency_limit,
+                                              solved=problem.solved_spectra)
+        onsets = [crossing(o, grid, None) for o in (certified.flutter, certified.divergence) if o is not None]
+        roots = np.zeros((grid.size, 0), dtype=complex)
     problem.certified[float(speeds[-1])] = certified  # for a full sweep of the same problem to take
     inside = grid >= speeds[0]
-    return result(problem, grid[inside], tracked.roots[inside], onsets, name_modes=False, certified=certified)
+    return result(problem, grid[inside], roots[inside], onsets, name_modes=False, certified=certified)
 
 
 #: The keys of :func:`critical_speeds`: the summary less the per-mode lists.
@@ -48,6 +60,6 @@ def critical_speeds(model: Model, case: str = "coupled") -> dict:
     model's speed tolerance (tests/test_analysis_fast.py), computed by the fast :func:`search`
     on the basis :func:`dpflutter.analysis.basis.prepare` chooses.
     """
-    problem, choice, result = prepare(model, case, searched=True)
+    problem, choice, result = prepare(model, case, partial(search, curves=False), searched=True)
     summary = result.summary()
     return {k: summary[k] for k in CRITICAL_KEYS}

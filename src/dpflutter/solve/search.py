@@ -82,11 +82,12 @@ def spectrum(snapshot: Snapshot, rounding: float) -> Spectrum:
     return Spectrum(snapshot.values[keep], snapshot.right[:, keep], snapshot.values, rounding)
 
 
-def crossing(onset: Onset, grid: np.ndarray, tracked: Tracked) -> Crossing:
+def crossing(onset: Onset, grid: np.ndarray, tracked: Tracked | None) -> Crossing:
     """A certified onset as a crossing; a flutter root numbered as the tracked mode nearest it at
-    the onset speed (the tracked roots interpolated between the coarse speeds around it)."""
+    the onset speed (the tracked roots interpolated between the coarse speeds around it; None:
+    not tracked, not numbered)."""
     mode = None
-    if onset.kind == "flutter" and tracked.roots.shape[1]:
+    if onset.kind == "flutter" and tracked is not None and tracked.roots.shape[1]:
         k = int(np.clip(np.searchsorted(grid, onset.speed) - 1, 0, grid.size - 2))
         t = (onset.speed - grid[k]) / (grid[k + 1] - grid[k])
         here = (1 - t) * tracked.roots[k] + t * tracked.roots[k + 1]
