@@ -83,8 +83,8 @@ def test_goland_wing_flutters_as_sharpys_uvlm():
     a p-k loop gives 165.5-168.4 m/s from 6 x 16 to 16 x 40 panels), flutter frequency 64-75 rad/s
     (Goland's and SHARPy's flutter modes, 69-70 rad/s). So that the test takes seconds, the beam
     has 5 elements (its first three modes within 0.3 % of 10 elements') and the lattice 2 x 8
-    panels a volume (176 a half): 166.8 m/s, 69.9 rad/s. The default lattice on the 10-element
-    wing gives 168.5 m/s, 69.7 rad/s, and its convergence is in docs/validation.md
+    panels a volume (176 a half): 167.6 m/s, 69.6 rad/s. The default lattice on the 10-element
+    wing gives 169.5 m/s, 69.4 rad/s, and its convergence is in docs/validation.md
     (benchmarks/doublet_lattice.py)."""
     data = dpflutter.load_model("tests/data/goland_sharpy.yaml").model_dump()
     data["wing"].update({"elements": 5, "lattice": {"spanwise": 2, "chordwise": 8}})
