@@ -373,7 +373,9 @@ class Lattice(Strict):
     spanwise: Whole = Field(
         3, ge=1, le=50,
         description="count; panels of equal width across each beam node's finite volume (the strip of strip theory). "
-        "Defaults 3 x 8: flutter speeds within 0.6 % of a 3 x 12 lattice on the bundled wings (docs/validation.md).",
+        "Defaults 3 x 8: flutter speeds within 0.6 % of a 3 x 12 lattice on the bundled wings; on a slender wing "
+        "(HALE, aspect ratio 32) about 1.5 % below the converged speed, on the safe side: refine and compare there "
+        "(docs/validation.md).",
     )
     chordwise: Whole = Field(8, ge=1, le=50, description="count; panels of equal chord fraction from leading to trailing edge.")
 
