@@ -40,6 +40,7 @@ import yaml
 import dpflutter
 from dpflutter.coupling.propeller import pylon_inertia
 from dpflutter.mdo import FlutterComponent, input_name
+from dpflutter.solve.threads import one_blas_thread
 from dpflutter.studies.layouts import layout_model
 from dpflutter.studies.paths import apply_changes, validated, with_values
 
@@ -95,7 +96,7 @@ def build(model: dpflutter.Model) -> tuple[om.Problem, list[str], dict]:
 
 class LoggedFlutter(FlutterComponent):
     """The flutter component, keeping its outputs at every design the driver evaluates and
-    printing one line per SLSQP iteration on stderr (the run takes minutes)."""
+    printing one line per SLSQP iteration on stderr (the run takes about a minute)."""
 
     def initialize(self):
         super().initialize()
@@ -165,10 +166,14 @@ def main() -> None:
     # represent it; the full order is exact, and fast enough at this size (98 states)
     start = with_values(apply_changes(base.model_dump(mode="json"), {"analysis.reduced_modes": "full"}), {f: START for f in fields})
     prob, fields, short = build(start)
-    prob.setup()
-    t0 = time.perf_counter()
-    prob.run_driver()
-    seconds = time.perf_counter() - t0
+    # one BLAS thread: the matrices (98 states) gain nothing from more, and the optimiser's path,
+    # which follows the last bits of the partials near the active constraint, is then the same
+    # on every machine with the same BLAS, however many cores it has
+    with one_blas_thread():
+        prob.setup()
+        t0 = time.perf_counter()
+        prob.run_driver()
+        seconds = time.perf_counter() - t0
     scipy_result = prob.driver._scipy_optimize_result  # SciPy's OptimizeResult (OpenMDAO keeps it here)
     optimum = {f: float(prob[short[f]][0]) for f in fields}  # short: field -> its design variable
     history = prob.model.flutter.history

@@ -90,13 +90,23 @@ def damping_aggregate(
     the window's edge f_c); slopes: {name: object with ``central(U)`` giving dA/dp at U} for the
     derivatives (e.g. :class:`dpflutter.sensitivity.fields.MatrixSlope`)."""
     speeds = np.asarray(speeds, dtype=float)
-    values, vectors = np.linalg.eig(matrix.at(speeds))
-    d = damping(values, floor)
-    frequency = np.abs(values.imag) / (2 * np.pi)
-    w, dw = window(frequency, band)
-    value, weights = ks(d, rho, w)
+    matrices = matrix.at(speeds)
+    values = np.linalg.eigvals(matrices)
+    vectors: dict[int, np.ndarray] = {}  # eigenvectors where the derivative needs them: speeds of significant weight
+    while True:
+        d = damping(values, floor)
+        w, dw = window(np.abs(values.imag) / (2 * np.pi), band)
+        value, weights = ks(d, rho, w)
+        significant = weights > NEGLIGIBLE * weights.max()
+        missing = [j for j in np.flatnonzero(significant.any(axis=1)) if j not in vectors]
+        if not missing:
+            break
+        # the roots of these speeds solved again with their vectors (the same LAPACK driver as
+        # every speed would use), and the weights taken again from them
+        found, shapes = np.linalg.eig(matrices[missing])
+        for j, roots, shape in zip(missing, found, shapes):
+            values[j], vectors[j] = roots, shape
     derivatives = {name: 0.0 for name in (slopes or {})}
-    significant = weights > NEGLIGIBLE * weights.max()
     for j in np.flatnonzero(significant.any(axis=1)):
         keep = np.flatnonzero(significant[j])
         left = np.linalg.inv(vectors[j])[keep]  # rows: left eigenvectors, scaled so left @ right = I
