@@ -42,3 +42,25 @@ def test_derivatives_match_central_differences(lattice_data, lattice_sensitiviti
     for key in ("flutter_speed", "divergence_speed"):
         numeric = (up[key] - down[key]) / (2 * h)
         assert abs(s.derivative(path, key) - numeric) <= 1e-4 * abs(numeric) + TIGHT / h, (key, numeric)
+
+
+@pytest.mark.parametrize("path", ["wing.torsional_stiffness", "wing.semi_span"])
+def test_derivatives_on_a_reduced_basis_keeping_the_driven_lag_states(lattice_data, path):
+    """On a fixed 12-mode basis the lattice keeps only the lag states its modes drive (exact:
+    tests/solve/test_reduction.py); the derivative on that basis is that of the search on the same
+    basis and the same kept lag states (the changed designs on_basis_of the base problem; the
+    semi-span also changes the tables and the lag decay b / U). Truth: central differences
+    (h = 1e-3 p), agreement as above."""
+    from dpflutter.analysis import Problem, search
+    from dpflutter.sensitivity.design import differentiate
+
+    data = {**lattice_data, "analysis": {**lattice_data["analysis"], "reduced_modes": 12}}
+    base = Problem(dpflutter.Model.model_validate(data), "coupled")
+    assert base.lag_basis is not None and base.solver_system.n_lag < base.system.n_lag
+    s = differentiate(base, [path])
+    p = s.values[path]
+    h = 1e-3 * p
+    up, down = (search(Problem(with_values(data, {path: p + d}), "coupled").on_basis_of(base)).summary() for d in (h, -h))
+    for key in ("flutter_speed", "divergence_speed"):
+        numeric = (up[key] - down[key]) / (2 * h)
+        assert abs(s.derivative(path, key) - numeric) <= 1e-4 * abs(numeric) + TIGHT / h, (key, numeric)
