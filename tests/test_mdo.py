@@ -140,3 +140,16 @@ def test_invalid_point_is_an_analysis_error(prob):
     prob["propellers:0:span_position"] = 0.31
     prob.run_model()
     assert np.isfinite(prob["critical_speed"][0])
+
+
+def test_a_trial_point_is_not_differentiated():
+    """A driver's line search evaluates outputs only: the component then builds no field slope
+    and no derivative; asked for partials at the same point, it adds them without changing the
+    outputs (the same search, the same onsets and roots)."""
+    prob = problem(fields=FIELDS[:1])
+    point = prob.model.flutter._cache[1]
+    assert point.values is not None and point.slopes is None and point.partials is None
+    before = {name: prob[name][0] for name in OUTPUTS}
+    prob.compute_totals("damping_ks", input_name(FIELDS[0]))
+    assert prob.model.flutter._cache[1] is point and point.partials is not None
+    assert {name: prob[name][0] for name in OUTPUTS} == before

@@ -36,6 +36,7 @@ OpenMDAO unit string (from the schema: docs/model-file.md). Outputs:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +52,7 @@ from dpflutter.analysis.problem import Problem
 from dpflutter.errors import StudyError
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES, Model
-from dpflutter.sensitivity.damping import damping_aggregate
+from dpflutter.sensitivity.damping import DampingRoots
 from dpflutter.sensitivity.design import differentiate
 from dpflutter.sensitivity.fields import matrix_slope
 from dpflutter.studies.paths import check_path, field_unit, parse_path, value_of, with_values
@@ -129,48 +130,104 @@ class FlutterComponent(om.ExplicitComponent):
         self.declare_partials("*", "*")
         self._cache = (None, None)
 
-    def _evaluate(self, inputs):
-        """Outputs and partials at ``inputs``, computed once per point (compute and compute_partials share them)."""
+    def _point(self, inputs) -> "_Point":
+        """The design at ``inputs``, analysed once (compute and compute_partials share it)."""
         x = tuple(float(inputs[input_name(p)][0]) for p in self._paths)
         if self._cache[0] == x:
             return self._cache[1]
         try:
             model = with_values(self._data, dict(zip(self._paths, x)))
             problem = Problem(model, self.options["case"]).on_basis_of(self._initial)
-            data = model.model_dump(mode="json")
-            slopes = {path: matrix_slope(problem, path, data) for path in self._paths}
-            result = differentiate(problem, self._paths, data, slopes)
+            point = _Point(model, problem, model.model_dump(mode="json"))
+            point.result = differentiate(problem, [], point.data, {})  # the search and its onsets, no field
         except StudyError as exc:
             raise om.AnalysisError(str(exc)) from None
-        top = model.flight.speed_range[1]
-        values, partials = {}, {}
+        if self.options["required_speed"] is not None:
+            point.damping = DampingRoots.of(problem.matrix, self._ks_speeds, self.options["ks_rho"], self._floor, self._band)
+        self._cache = (x, point)
+        return point
+
+    def _values(self, inputs) -> dict[str, float]:
+        """The outputs at ``inputs``: the search's speeds and the aggregates, no derivatives (a
+        line search's trial points need none); the same values as :meth:`_partials`' design."""
+        point = self._point(inputs)
+        if point.values is not None:
+            return point.values
+        top = point.model.flight.speed_range[1]
+        values = {}
         for name, (_, key) in OUTPUTS.items():
-            quantity = result.quantity(key)
+            quantity = point.result.quantity(key)
             values[name] = (0.0 if key == "flutter_frequency_hz" else top) if quantity is None else quantity
+        if self.options["smooth_rho"] is not None:
+            self._smooth(point)
+            values["critical_speed_ks"] = top if point.smooth[0] is None else point.smooth[0]
+        if point.damping is not None:
+            values["damping_ks"] = point.damping.value
+        point.values = values
+        return values
+
+    def _smooth(self, point: "_Point") -> None:
+        """The smooth minimum of every onset and its derivatives (a full sweep), once per point."""
+        if point.smooth is None:
+            try:
+                every = differentiate(point.problem, self._paths, point.data, self._slopes(point), every=True)
+            except StudyError as exc:
+                raise om.AnalysisError(str(exc)) from None
+            point.smooth = every.smooth_critical(self.options["smooth_rho"])
+
+    def _slopes(self, point: "_Point") -> dict:
+        if point.slopes is None:
+            point.slopes = {path: matrix_slope(point.problem, path, point.data) for path in self._paths}
+        return point.slopes
+
+    def _partials(self, inputs) -> dict:
+        """The partials at ``inputs``: of the speeds (the search's onsets, differentiated) and of the aggregates."""
+        point = self._point(inputs)
+        if point.partials is not None:
+            return point.partials
+        values = self._values(inputs)
+        try:
+            slopes = self._slopes(point)
+            result = differentiate(point.problem, self._paths, point.data, slopes, result=point.result.result)
+        except StudyError as exc:
+            raise om.AnalysisError(str(exc)) from None
+        partials = {}
+        for name, (_, key) in OUTPUTS.items():
             for path in self._paths:
                 slope = result.slope(path, key)
                 value = slope.value if slope.value is not None else slope.increase
-                partials[name, input_name(path)] = 0.0 if quantity is None or value is None else value
+                partials[name, input_name(path)] = 0.0 if result.quantity(key) is None or value is None else value
         if self.options["smooth_rho"] is not None:
-            every = differentiate(problem, self._paths, data, slopes, every=True)
-            value, derivatives = every.smooth_critical(self.options["smooth_rho"])
-            values["critical_speed_ks"] = top if value is None else value
+            self._smooth(point)
             for path in self._paths:
-                partials["critical_speed_ks", input_name(path)] = derivatives[path]
-        if self.options["required_speed"] is not None:
-            aggregate = damping_aggregate(problem.matrix, self._ks_speeds, self.options["ks_rho"], self._floor, self._band, slopes)
-            values["damping_ks"] = aggregate.value
+                partials["critical_speed_ks", input_name(path)] = point.smooth[1][path]
+        if point.damping is not None:
+            derivatives = point.damping.derivatives(slopes)
             for path in self._paths:
-                partials["damping_ks", input_name(path)] = aggregate.derivatives[path]
-        self._cache = (x, (values, partials))
-        return values, partials
+                partials["damping_ks", input_name(path)] = derivatives[path]
+        assert values is point.values
+        point.partials = partials
+        return partials
 
     def compute(self, inputs, outputs):
-        values, _ = self._evaluate(inputs)
-        for name, value in values.items():
+        for name, value in self._values(inputs).items():
             outputs[name] = value
 
     def compute_partials(self, inputs, partials):
-        _, derivatives = self._evaluate(inputs)
-        for key, value in derivatives.items():
+        for key, value in self._partials(inputs).items():
             partials[key] = value
+
+
+@dataclass
+class _Point:
+    """One design the driver asked for, and what has been computed of it."""
+
+    model: Model
+    problem: Problem
+    data: dict
+    result: object = None  # Sensitivities of no field: the search's onsets
+    damping: DampingRoots | None = None
+    values: dict | None = None
+    slopes: dict | None = None
+    smooth: tuple | None = None
+    partials: dict | None = None

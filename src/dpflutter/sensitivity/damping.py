@@ -89,32 +89,65 @@ def damping_aggregate(
     """KS of d over every root of ``matrix`` at ``speeds`` (m/s) in the frequency band ``band`` (Hz,
     the window's edge f_c); slopes: {name: object with ``central(U)`` giving dA/dp at U} for the
     derivatives (e.g. :class:`dpflutter.sensitivity.fields.MatrixSlope`)."""
-    speeds = np.asarray(speeds, dtype=float)
-    matrices = matrix.at(speeds)
-    values = np.linalg.eigvals(matrices)
-    vectors: dict[int, np.ndarray] = {}  # eigenvectors where the derivative needs them: speeds of significant weight
-    while True:
-        d = damping(values, floor)
-        w, dw = window(np.abs(values.imag) / (2 * np.pi), band)
-        value, weights = ks(d, rho, w)
-        significant = weights > NEGLIGIBLE * weights.max()
-        missing = [j for j in np.flatnonzero(significant.any(axis=1)) if j not in vectors]
-        if not missing:
-            break
-        # the roots of these speeds solved again with their vectors (the same LAPACK driver as
-        # every speed would use), and the weights taken again from them
-        found, shapes = np.linalg.eig(matrices[missing])
-        for j, roots, shape in zip(missing, found, shapes):
-            values[j], vectors[j] = roots, shape
-    derivatives = {name: 0.0 for name in (slopes or {})}
-    for j in np.flatnonzero(significant.any(axis=1)):
-        keep = np.flatnonzero(significant[j])
-        left = np.linalg.inv(vectors[j])[keep]  # rows: left eigenvectors, scaled so left @ right = I
-        right = vectors[j][:, keep]
-        roots = values[j, keep]
-        log_w = dw[j, keep] / w[j, keep] * np.sign(roots.imag) / (2 * np.pi)  # d ln w / d Im s
-        for name, slope in (slopes or {}).items():
-            ds = np.einsum("ki,ij,jk->k", left, slope.central(speeds[j]), right)
-            dd = damping_derivative(roots, ds, floor) + log_w * ds.imag / rho
-            derivatives[name] += float(weights[j, keep] @ dd)
-    return DampingAggregate(speeds, value, float(d[w == 1].max()), derivatives)
+    roots = DampingRoots.of(matrix, speeds, rho, floor, band)
+    return DampingAggregate(roots.speeds, roots.value, roots.largest, roots.derivatives(slopes or {}))
+
+
+@dataclass(frozen=True)
+class DampingRoots:
+    """The roots behind a damping aggregate: its value, and what its derivatives need (the
+    eigenvectors at the speeds of significant weight), so that a caller can ask for the value
+    first and the derivatives later (an optimiser's line search needs no derivatives)."""
+
+    speeds: np.ndarray
+    values: np.ndarray  # (speeds, N) roots, 1/s
+    vectors: dict  # speed index -> (N, N) right eigenvectors, where a weight is significant
+    weights: np.ndarray  # (speeds, N) normalised KS weights
+    window_slope: np.ndarray  # d ln w / d f (per Hz) of every root's window weight (0 outside the band)
+    rho: float
+    floor: float
+    value: float
+    largest: float  # max d inside the band, the aggregate's lower bound
+
+    @classmethod
+    def of(cls, matrix: ParametricMatrix, speeds: np.ndarray, rho: float, floor: float, band: float) -> "DampingRoots":
+        """The roots of ``matrix`` at ``speeds`` (m/s) and the KS aggregate of their damping."""
+        speeds = np.asarray(speeds, dtype=float)
+        matrices = matrix.at(speeds)
+        values = np.linalg.eigvals(matrices)
+        vectors: dict[int, np.ndarray] = {}  # eigenvectors where the derivative needs them: speeds of significant weight
+        while True:
+            d = damping(values, floor)
+            w, dw = window(np.abs(values.imag) / (2 * np.pi), band)
+            value, weights = ks(d, rho, w)
+            significant = weights > NEGLIGIBLE * weights.max()
+            missing = [j for j in np.flatnonzero(significant.any(axis=1)) if j not in vectors]
+            if not missing:
+                break
+            # the roots of these speeds solved again with their vectors (the same LAPACK driver as
+            # every speed would use), and the weights taken again from them
+            found, shapes = np.linalg.eig(matrices[missing])
+            for j, roots, shape in zip(missing, found, shapes):
+                values[j], vectors[j] = roots, shape
+        with np.errstate(divide="ignore", invalid="ignore"):
+            log_w = np.where(w > 0, dw / np.where(w > 0, w, 1.0), 0.0)  # d ln w / d f (per Hz)
+        return cls(speeds, values, vectors, weights, log_w, rho, floor, value, float(d[w == 1].max()))
+
+    def derivatives(self, slopes: dict) -> dict[str, float]:
+        """dKS/dp per field: slopes {name: object with ``central(U)`` giving dA/dp at U}."""
+        derivatives = {name: 0.0 for name in slopes}
+        if not slopes:
+            return derivatives
+        significant = self.weights > NEGLIGIBLE * self.weights.max()
+        for j in np.flatnonzero(significant.any(axis=1)):
+            keep = np.flatnonzero(significant[j])
+            vectors = self.vectors[j]
+            left = np.linalg.inv(vectors)[keep]  # rows: left eigenvectors, scaled so left @ right = I
+            right = vectors[:, keep]
+            roots = self.values[j, keep]
+            log_w = self.window_slope[j, keep] * np.sign(roots.imag) / (2 * np.pi)  # d ln w / d Im s
+            for name, slope in slopes.items():
+                ds = np.einsum("ki,ij,jk->k", left, slope.central(self.speeds[j]), right)
+                dd = damping_derivative(roots, ds, self.floor) + log_w * ds.imag / self.rho
+                derivatives[name] += float(self.weights[j, keep] @ dd)
+        return derivatives
