@@ -52,19 +52,23 @@ def project(system: SecondOrderSystem, left: np.ndarray, right: np.ndarray, labe
         expansion=right if system.expansion is None else system.expansion @ right,
         physical_labels=system.physical_labels, lag_expansion=system.lag_expansion,
     )
-    for term in system.terms:
-        blocks = {}
-        for name, sides in _SIDES.items():
-            block = getattr(term, name)
-            if block is None:
-                continue
-            if "l" in sides:
-                block = left.T @ block
-            if "r" in sides:
-                block = block @ right
-            blocks[name] = block
-        reduced.add(term.coefficient, **blocks)
+    _add_terms(reduced, system, _SIDES, left, right)
     return reduced
+
+
+def _add_terms(out: SecondOrderSystem, system: SecondOrderSystem, sides: dict[str, str], left: np.ndarray,
+               right: np.ndarray) -> None:
+    """Add every term of ``system`` to ``out``, block ``name`` premultiplied by left^T where
+    sides[name] has "l" and multiplied by right where it has "r" (other blocks as they are)."""
+    for term in system.terms:
+        blocks = term.blocks()
+        for name, side in sides.items():
+            if name in blocks:
+                if "l" in side:
+                    blocks[name] = left.T @ blocks[name]
+                if "r" in side:
+                    blocks[name] = blocks[name] @ right
+        out.add(term.coefficient, **blocks)
 
 
 def modal_reduction(system: SecondOrderSystem, shapes: np.ndarray, n: int, left: np.ndarray | None = None) -> SecondOrderSystem:
@@ -139,16 +143,5 @@ def on_lag_basis(system: SecondOrderSystem, basis: np.ndarray | None) -> SecondO
     out = SecondOrderSystem(system.mass, basis.shape[1], system.labels, vacuum_mass=system.vacuum_mass,
                             expansion=system.expansion, physical_labels=system.physical_labels,
                             lag_expansion=basis if system.lag_expansion is None else system.lag_expansion @ basis)
-    sides = {"lag_coupling": "r", "lag_from_q": "l", "lag_from_rate": "l", "lag_decay": "lr"}
-    for term in system.terms:
-        blocks = term.blocks()
-        for name, side in sides.items():
-            if name in blocks:
-                block = blocks[name]
-                if "l" in side:
-                    block = basis.T @ block
-                if "r" in side:
-                    block = block @ basis
-                blocks[name] = block
-        out.add(term.coefficient, **blocks)
+    _add_terms(out, system, {"lag_coupling": "r", "lag_from_q": "l", "lag_from_rate": "l", "lag_decay": "lr"}, basis, basis)
     return out
