@@ -116,12 +116,17 @@ def result(problem: Problem, speeds: np.ndarray, roots: np.ndarray, found: list,
 
     name_modes: False leaves the tracked modes numbered only (the fast search of design studies
     reports the crossings' modes, which are still named from their shapes); certified: the
-    certified search's result (growth beyond the frequency limit is warned about).
+    certified search's result (growth beyond the frequency limit is warned about). roots with
+    no column: no mode was tracked (nor is one listed, nor are the roots at 0 m/s solved for it).
     """
     model = problem.model
-    start = problem.start
-    modes = [problem.participation(start.vectors[:, k], start.left_of(k)) for k in range(start.roots.size)] if name_modes else []
-    names = [p.name for p in modes] if name_modes else [f"mode {k + 1}" for k in range(start.roots.size)]
+    if roots.shape[1] == 0:
+        modes, names, start_frequencies = [], [], np.zeros(0)
+    else:
+        start = problem.start
+        modes = [problem.participation(start.vectors[:, k], start.left_of(k)) for k in range(start.roots.size)] if name_modes else []
+        names = [p.name for p in modes] if name_modes else [f"mode {k + 1}" for k in range(start.roots.size)]
+        start_frequencies = np.abs(start.roots.imag) / (2 * np.pi)
     crossings, warnings = findings(problem, found, speeds, certified)
     return FlutterResult(
         name=model.name,
@@ -131,7 +136,7 @@ def result(problem: Problem, speeds: np.ndarray, roots: np.ndarray, found: list,
         roots=roots,
         mode_names=names,
         natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
-        start_frequencies_hz=np.abs(start.roots.imag) / (2 * np.pi),
+        start_frequencies_hz=start_frequencies,
         crossings=crossings,
         participations=[problem.participation(c.vector, c.left) if c.vector is not None else None for c in crossings],
         mode_participations=modes,
