@@ -44,12 +44,13 @@ def test_derivatives_match_central_differences(lattice_data, lattice_sensitiviti
         assert abs(s.derivative(path, key) - numeric) <= 1e-4 * abs(numeric) + TIGHT / h, (key, numeric)
 
 
-@pytest.mark.parametrize("path", ["wing.torsional_stiffness", "wing.semi_span"])
+@pytest.mark.parametrize("path", ["wing.torsional_stiffness", "wing.semi_span", "propellers[0].nacelle_mass"])
 def test_derivatives_on_a_reduced_basis_keeping_the_driven_lag_states(lattice_data, path):
     """On a fixed 12-mode basis the lattice keeps only the lag states its modes drive (exact:
     tests/solve/test_reduction.py); the derivative on that basis is that of the search on the same
     basis and the same kept lag states (the changed designs on_basis_of the base problem; the
-    semi-span also changes the tables and the lag decay b / U). Truth: central differences
+    semi-span also changes the tables and the lag decay b / U; a propeller field changes the
+    system by a part without lag states). Truth: central differences
     (h = 1e-3 p), agreement as above."""
     from dpflutter.analysis import Problem, search
     from dpflutter.sensitivity.design import differentiate
