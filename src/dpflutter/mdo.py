@@ -53,7 +53,7 @@ from dpflutter.errors import StudyError
 from dpflutter.model.load import load_model
 from dpflutter.model.schema import CASES, Model
 from dpflutter.sensitivity.damping import DampingRoots
-from dpflutter.sensitivity.design import differentiate
+from dpflutter.sensitivity.design import Sensitivities, differentiate
 from dpflutter.sensitivity.fields import matrix_slope
 from dpflutter.studies.paths import check_path, field_unit, parse_path, value_of, with_values
 
@@ -138,8 +138,8 @@ class FlutterComponent(om.ExplicitComponent):
         try:
             model = with_values(self._data, dict(zip(self._paths, x)))
             problem = Problem(model, self.options["case"]).on_basis_of(self._initial)
-            point = _Point(model, problem, model.model_dump(mode="json"))
-            point.result = differentiate(problem, [], point.data, {})  # the search and its onsets, no field
+            data = model.model_dump(mode="json")
+            point = _Point(model, problem, data, differentiate(problem, [], data, {}))  # the search and its onsets, no field
         except StudyError as exc:
             raise om.AnalysisError(str(exc)) from None
         if self.options["required_speed"] is not None:
@@ -185,7 +185,6 @@ class FlutterComponent(om.ExplicitComponent):
         point = self._point(inputs)
         if point.partials is not None:
             return point.partials
-        values = self._values(inputs)
         try:
             slopes = self._slopes(point)
             result = differentiate(point.problem, self._paths, point.data, slopes, result=point.result.result)
@@ -205,7 +204,6 @@ class FlutterComponent(om.ExplicitComponent):
             derivatives = point.damping.derivatives(slopes)
             for path in self._paths:
                 partials["damping_ks", input_name(path)] = derivatives[path]
-        assert values is point.values
         point.partials = partials
         return partials
 
@@ -225,7 +223,7 @@ class _Point:
     model: Model
     problem: Problem
     data: dict
-    result: object = None  # Sensitivities of no field: the search's onsets
+    result: Sensitivities  # of no field: the search and its onsets
     damping: DampingRoots | None = None
     values: dict | None = None
     slopes: dict | None = None

@@ -12,7 +12,7 @@ from dpflutter.analysis.result import FlutterResult
 from dpflutter.analysis.sweep import result, sweep_speeds, tracking_grid
 from dpflutter.analysis.threads import small_problem_threads
 from dpflutter.model.schema import Model
-from dpflutter.solve.search import certified_onsets, crossing, first_onsets
+from dpflutter.solve.search import certified_crossings, certified_onsets, first_onsets
 
 
 @small_problem_threads
@@ -38,7 +38,7 @@ def search(problem: Problem, speeds: np.ndarray | None = None, curves: bool = Tr
     else:
         grid, certified, _ = certified_onsets(problem.matrix, grid_speeds, tolerance, problem.frequency_limit,
                                               solved=problem.solved_spectra)
-        onsets = [crossing(o, grid, None) for o in (certified.flutter, certified.divergence) if o is not None]
+        onsets = certified_crossings(certified, grid, None)
         roots = np.zeros((grid.size, 0), dtype=complex)
     problem.certified[float(speeds[-1])] = certified  # for a full sweep of the same problem to take
     inside = grid >= speeds[0]

@@ -111,7 +111,7 @@ def lag_basis(system: SecondOrderSystem) -> np.ndarray | None:
             return None
     inputs = np.hstack([b for t in system.terms for b in (t.lag_from_q, t.lag_from_rate) if b is not None]
                        or [np.zeros((m, 0))])
-    if inputs.shape[1] >= m and _rank(inputs) == m:
+    if inputs.shape[1] >= m and np.linalg.matrix_rank(inputs) == m:
         return None  # independent rows: every group's rows are independent too, every lag state driven
     keys = np.stack([np.diag(d) for _, d in decays], axis=1)  # (n_lag, terms)
     _, group, sizes = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
@@ -122,17 +122,17 @@ def lag_basis(system: SecondOrderSystem) -> np.ndarray | None:
     for g in np.flatnonzero(sizes > 1):
         rows = np.flatnonzero(group == g)
         u, s, _ = np.linalg.svd(inputs[rows], full_matrices=False)
-        block = np.zeros((m, _rank(inputs[rows], s)))
+        block = np.zeros((m, _rank(s, inputs[rows].shape)))
         block[rows] = u[:, : block.shape[1]]
         columns.append(block)
     basis = np.hstack(columns)
     return None if basis.shape[1] == m else basis
 
 
-def _rank(matrix: np.ndarray, singular: np.ndarray | None = None) -> int:
-    """numpy.linalg.matrix_rank's rank: singular values above max(shape) eps s_max."""
-    s = np.linalg.svd(matrix, compute_uv=False) if singular is None else singular
-    return int(np.sum(s > max(matrix.shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)))
+def _rank(singular: np.ndarray, shape: tuple[int, int]) -> int:
+    """The rank numpy.linalg.matrix_rank gives, from singular values already computed (descending)
+    of a matrix of ``shape``: those above max(shape) eps s_max."""
+    return int(np.sum(singular > max(shape) * np.finfo(float).eps * (singular[0] if singular.size else 0.0)))
 
 
 def on_lag_basis(system: SecondOrderSystem, basis: np.ndarray | None) -> SecondOrderSystem:

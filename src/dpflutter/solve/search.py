@@ -53,8 +53,7 @@ def first_onsets(
     """
     grid, certified, known = certified_onsets(matrix, speeds, tolerance, limit, stride, solved)
     tracked = track(matrix, grid, start, start_vectors, budget=SEARCH_BUDGET, known=known)
-    onsets = [crossing(o, grid, tracked) for o in (certified.flutter, certified.divergence) if o is not None]
-    return grid, tracked, onsets, certified
+    return grid, tracked, certified_crossings(certified, grid, tracked), certified
 
 
 def certified_onsets(
@@ -80,6 +79,11 @@ def spectrum(snapshot: Snapshot, rounding: float) -> Spectrum:
     """The tracking's view of a snapshot: its upper-half roots and their vectors."""
     keep = _upper_mask(snapshot.values, rounding)
     return Spectrum(snapshot.values[keep], snapshot.right[:, keep], snapshot.values, rounding)
+
+
+def certified_crossings(certified: Certified, grid: np.ndarray, tracked: Tracked | None) -> list[Crossing]:
+    """The certified first onsets (flutter, then divergence, those found) as crossings (:func:`crossing`)."""
+    return [crossing(o, grid, tracked) for o in (certified.flutter, certified.divergence) if o is not None]
 
 
 def crossing(onset: Onset, grid: np.ndarray, tracked: Tracked | None) -> Crossing:
