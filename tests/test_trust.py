@@ -68,6 +68,28 @@ def test_the_one_element_model_is_never_called_stable():
     assert any("grows from 0+ m/s" in w and "discretisation" in w for w in result.warnings)
 
 
+def test_growth_from_rest_is_told_by_the_damping_slope_at_rest():
+    # Where a root is undamped at rest, its growth is first seen where it exceeds the rounding
+    # level, which may be several tolerances above 0 m/s: the warning asks the root's own damping
+    # slope at 0 m/s (first-order perturbation) instead of the onset's speed. The 1-element wing's
+    # onset rises at once. The P2006T's wing-only flutter (177 m/s) is a root that air damps at
+    # first: given as a crossing at its root and vector at rest, where the function surely finds
+    # it (undamped within rounding there), its slope is -0.036 1/s per m/s, and it does not grow from rest.
+    from dataclasses import replace
+
+    from dpflutter.analysis.findings import grows_from_rest
+
+    one = analyze(one_element())
+    assert grows_from_rest(one.problem, one.flutter)
+    wing = analyze(load_model(P2006T), "wing-only")
+    assert wing.flutter is not None and wing.flutter.speed > 100.0
+    rest = wing.problem.start
+    at_rest = replace(wing.flutter, frequency_hz=rest.roots[wing.flutter.mode].imag / (2 * np.pi),
+                      vector=rest.vectors[:, wing.flutter.mode])
+    assert not grows_from_rest(wing.problem, at_rest)
+    assert not any("grows from 0+" in w for w in wing.warnings)
+
+
 def test_the_one_element_growth_is_the_discretisation_and_its_physics_is_torsional():
     # Physics of these data: strip-theory divergence of a uniform clamped wing,
     # q_D = (pi / 2L)^2 GJ / (a0 c e) (Hodges & Pierce sec. 3.1), U_D = sqrt(2 q_D / rho) = 3.84 m/s,

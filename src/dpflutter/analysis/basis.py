@@ -2,19 +2,19 @@
 
 ``analysis.reduced_modes: auto`` (the default) analyses on the first n in-vacuo modes of the
 structure (Petrov-Galerkin projection on the right and left modes, :mod:`dpflutter.solve.reduction`;
-the lag states that the modes drive are kept). n starts at the tracked modes plus MARGIN_MODES and is
-doubled, up to full order, until the first flutter and divergence onsets of a size are
-confirmed on the next size within BASIS_SHARE of ``analysis.speed_tolerance`` (:func:`confirmed`: each onset
-refined again on the larger basis, and no growing root of the larger basis below the first
-onset), or failing that until a full search on the next size agrees; the smaller of the two is
-then used, and the estimate reported is that largest change (m/s): the measured error of the
-basis used against one twice as large (docs/theory.md, sec. 6). ``full`` and a number skip
-the choice.
+the lag states that the modes drive are kept). n starts at the tracked modes plus MARGIN_MODES and
+grows by GROWTH until the first flutter and divergence onsets of a size are confirmed on the full
+order within BASIS_SHARE of ``analysis.speed_tolerance`` (:func:`confirmed`: each onset refined
+again on the full order from the basis's root and vector, and no growing root of the full order
+below the first onset); a size that reaches the full order is the full order. The estimate
+reported is the largest of those differences (m/s): the basis's measured error against the full
+order at its onsets (docs/theory.md, sec. 6). ``full`` and a number skip the choice.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -26,22 +26,29 @@ from dpflutter.solve.tracking import eigenvalues
 from dpflutter.model.schema import Model
 
 #: The first basis has this many modes more than analysis.tracked_modes (so that no tracked mode
-#: is the basis's last); each further size doubles it.
+#: is the basis's last).
 MARGIN_MODES = 4
+#: Each further size has this many times the modes of the last (rounded up). Every size tried is
+#: checked against the full order, so the factor only trades the searches of sizes that fail (their
+#: cost summed over the sizes is about 1 / (1 - GROWTH^-3) times the last one's) against the overshoot of
+#: the size kept (a sweep's cost grows as its cube, up to GROWTH^3): 1.25 keeps 18 to 23 modes on the
+#: 4- and 6-propeller wings and 40 on the 16-propeller one, where doubling kept 28 and the full order.
+GROWTH = 1.25
 #: Share of analysis.speed_tolerance that the basis may spend: an onset is reported within half the
 #: tolerance of the basis's own (the middle of a bracket one tolerance wide), so that the basis's
-#: error, measured against one twice as large, may take the other half for the answer to stay
+#: error, measured against the full order, may take the other half for the answer to stay
 #: within the tolerance of the full order. (With the whole tolerance a random variant answered
 #: 209.281 m/s against the full order's 209.2705 m/s at tolerance 0.01 m/s.)
 BASIS_SHARE = 0.5
-#: Precision of the onset refined on the larger basis, in speed tolerances: fine beside BASIS_SHARE.
+#: Precision of the onset refined on the full order, in speed tolerances: fine beside BASIS_SHARE.
 CONFIRM_PRECISION = 0.1
 
 
 @dataclass(frozen=True)
 class BasisChoice:
     """The basis an analysis used: modes (None: full order), the full order's modes, the estimate
-    (m/s, the largest change of the critical speeds from the previous size; None if not checked)."""
+    (m/s, the largest difference of its first onsets from the full order's; None if not checked)
+    and the sizes tried (None: full order)."""
 
     modes: int | None
     full_modes: int
@@ -61,40 +68,25 @@ class BasisChoice:
         return f"{size}{check}"
 
 
-def _speeds(summary: dict) -> tuple:
-    return summary["critical_type"], summary["critical_speed"], summary["flutter_speed"], summary["divergence_speed"]
-
-
-def _change(a: tuple, b: tuple) -> float:
-    """Largest change between two (type, critical, flutter, divergence) tuples, m/s; inf if a kind appears or goes."""
-    if a[0] != b[0]:
-        return float("inf")
-    change = 0.0
-    for x, y in zip(a[1:], b[1:]):
-        if (x is None) != (y is None):
-            return float("inf")
-        if x is not None:
-            change = max(change, abs(x - y))
-    return change
-
-
-def prepare(model: Model, case: str, search=None, searched: bool = False):
+def prepare(model: Model, case: str, search=None, searched: bool = False, speeds: np.ndarray | None = None):
     """The problem to solve for ``model`` and ``case`` with its basis chosen, the choice, and the
-    fast search's result on it (None when no search was needed: 'full' or a fixed size, or a basis
-    that only the full order could check; searched: run the search there too, for a caller that
-    needs its result anyway).
+    fast search's result on it (None when no search was needed: 'full', a fixed size, or the full
+    order reached by the choice; searched: run the search there too, for a caller that needs its
+    result anyway).
 
-    search: the critical-speed search used to compare sizes (default :func:`dpflutter.analysis.fast.search`).
+    search: the critical-speed search run on each size tried (default :func:`dpflutter.analysis.fast.search`),
+    called as ``search(problem, speeds)``; speeds: the speeds the problem will be analysed at, m/s
+    (default the model's sweep): the basis is confirmed over the same range, from 0 m/s to their top.
     """
     if search is None:
         from dpflutter.analysis.fast import search
-    problem, choice, result = _choose_basis(model, case, search)
+    problem, choice, result = _choose_basis(model, case, search, speeds)
     if result is None and searched:
-        result = search(problem)
+        result = search(problem, speeds)
     return problem, choice, result
 
 
-def _choose_basis(model: Model, case: str, search):
+def _choose_basis(model: Model, case: str, search, speeds: np.ndarray | None):
     """:func:`prepare` for the model's own tracked modes."""
     full = Problem(model, case, None)
     n_full = full.system.n
@@ -105,28 +97,26 @@ def _choose_basis(model: Model, case: str, search):
         problem = full.reduced(setting)
         return problem, BasisChoice(problem.basis_size, n_full, None), None
     tolerance = model.analysis.speed_tolerance
-    allowed = BASIS_SHARE * tolerance
-    size = model.analysis.tracked_modes + MARGIN_MODES
-    previous, tried = None, []
+    size, tried = model.analysis.tracked_modes + MARGIN_MODES, []
     while True:
         problem = full.reduced(size if size < n_full else None)
-        if previous is None and (problem.basis_size is None or 2 * problem.basis_size >= n_full):
-            # checking this basis would take the full order anyway: use it, no choice to make
-            return full, BasisChoice(None, n_full, None, (None,)), None
-        tried.append(problem.basis_size)
-        if previous is not None:
-            change = confirmed(previous[0], problem, previous[1], tolerance)
-            if change <= allowed:
-                return previous[0], BasisChoice(previous[0].basis_size, n_full, change, tuple(tried)), previous[1]
-        result = search(problem)
-        if previous is not None:
-            change = _change(_speeds(previous[1].summary()), _speeds(result.summary()))
-            if change <= allowed:
-                return previous[0], BasisChoice(previous[0].basis_size, n_full, change, tuple(tried)), previous[1]
         if problem.basis_size is None:
-            return problem, BasisChoice(None, n_full, None, tuple(tried)), result
-        previous = (problem, result)
-        size = 2 * problem.basis_size
+            return full, BasisChoice(None, n_full, None, (*tried, None)), None
+        tried.append(problem.basis_size)
+        result = search(problem, speeds)
+        if near_rest(result, tolerance):
+            size = n_full  # an instability from about 0 m/s: no basis is checked there, the full order decides
+            continue
+        error = confirmed(problem, full, result, tolerance)
+        if error <= BASIS_SHARE * tolerance:
+            return problem, BasisChoice(problem.basis_size, n_full, float(error), tuple(tried)), result
+        size = math.ceil(GROWTH * problem.basis_size)
+
+
+def near_rest(result, tolerance: float) -> bool:
+    """Whether a first onset of ``result`` lies within CONFIRM_BRACKET speed tolerances (m/s) of
+    0 m/s, where :func:`confirmed`'s bracket around it would reach below 0 m/s."""
+    return any(c.speed <= CONFIRM_BRACKET * tolerance for c in (result.flutter, result.divergence) if c is not None)
 
 
 def lift(small: Problem, large: Problem, vector: np.ndarray) -> np.ndarray:
@@ -151,19 +141,19 @@ def lift(small: Problem, large: Problem, vector: np.ndarray) -> np.ndarray:
 
 
 def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float:
-    """How far the small basis's first onsets move on the large basis, m/s (inf: not confirmed).
+    """How far the small basis's first onsets move on the large problem (the full order, or a basis
+    holding the small one's modes), m/s (inf: not confirmed).
 
-    Each first onset (flutter and divergence) is refined again on the large basis from the small
+    Each first onset (flutter and divergence) is refined again on the large problem from the small
     basis's root and vector, in a bracket of CONFIRM_BRACKET tolerances around it; and the large
-    basis must have no growing root below the first onset (checked at CONFIRM_SPEEDS of it, with
+    problem must have no growing root below the first onset (checked at CONFIRM_SPEEDS of it, with
     dense spectra), else a root it has and the small one lacks could come first. inf sends the
-    caller to a full search on the large basis. A few inverse iterations and two dense solves: a
-    fraction of a search.
+    caller to a larger basis. A few inverse iterations and two dense solves: a fraction of a search.
     """
     matrix = large.matrix
     onsets = [c for c in (result.flutter, result.divergence) if c is not None]
-    if any(c.speed <= CONFIRM_BRACKET * tolerance for c in onsets):
-        return float("inf")  # an instability at 0 m/s: the large basis's own start decides (full search)
+    if near_rest(result, tolerance):
+        return float("inf")
     half = CONFIRM_BRACKET * tolerance
     change = 0.0
     for c in onsets:
@@ -171,11 +161,10 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
         if c.kind == "flutter":
             if c.vector is None:
                 return float("inf")
-            start = lift(small, large, c.vector)
-            guess = complex(0.0, 2 * np.pi * c.frequency_hz)
+            start, predicted = lift(small, large, c.vector), _predicted_root(small.matrix, c)
 
             def growth(u: float) -> float:
-                found = nearest_eigenvalue(matrix.at(u), guess, start)
+                found = nearest_eigenvalue(matrix.at(u), predicted(u), start)
                 if found is None:
                     raise _Unconfirmed
                 return float(relative_growth(found[0], matrix.rounding(u)))
@@ -198,6 +187,22 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
     if np.any(eigenvalues(matrix, check).real > matrix.rounding(check)[:, None]):
         return float("inf")
     return change
+
+
+def _predicted_root(matrix, onset):
+    """The small basis's flutter root near its onset as a function of speed (m/s -> 1/s): the
+    two-sided Rayleigh quotient of the onset's right and left vectors, extended by its first-order
+    slope y^H A' x / y^H x (Wilkinson, *The Algebraic Eigenvalue Problem*, sec. 2.8). The shift for
+    the large problem's inverse iteration: nearer its root than a cluster's other roots are (identical
+    propellers' whirl roots lie within 1 % of each other), where i 2 pi f alone lies among them.
+    Without a left vector: i 2 pi f."""
+    x, y = onset.vector, onset.left
+    if y is None:
+        return lambda u: complex(0.0, 2 * np.pi * onset.frequency_hz)
+    scale = np.vdot(y, x)
+    root = np.vdot(y, matrix.at(onset.speed) @ x) / scale
+    slope = np.vdot(y, matrix.slope(onset.speed) @ x) / scale
+    return lambda u: complex(root + slope * (u - onset.speed))
 
 
 class _Unconfirmed(Exception):

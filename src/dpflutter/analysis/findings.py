@@ -7,6 +7,7 @@ import numpy as np
 from dpflutter.analysis.problem import Problem
 from dpflutter.solve.certified import Certified
 from dpflutter.solve.critical import Crossing
+from dpflutter.solve.inverse import nearest_eigenpair
 
 #: Damping resolution (g) below which the analysis warns that the model's conditioning limits it:
 #: structural damping is g ~ 0.01-0.03, so onsets resolved more coarsely than 1e-3 are in doubt.
@@ -32,7 +33,7 @@ def findings(
                 "growing at 0 m/s, without airflow: the structure is unstable on its own")
     tolerance = problem.model.analysis.speed_tolerance
     for c in crossings:
-        if c.kind == "flutter" and c.onset and 0.0 < c.speed <= tolerance:
+        if c.kind == "flutter" and c.onset and c.speed > 0.0 and (c.speed <= tolerance or grows_from_rest(problem, c)):
             warnings.append(
                 f"a mode at {c.frequency_hz:.3f} Hz grows from 0+ m/s, as soon as air flows: aerodynamic damping is "
                 "dissipative at V -> 0, so this is not aeroelastic but the discretisation; refine wing.elements")
@@ -56,6 +57,27 @@ def findings(
             f"g = {resolution:.1e} (rounding error of the eigenvalue solve at 0 m/s); leave out shear_stiffness and "
             "axial_stiffness for an exactly rigid (constrained) beam rather than giving very large values")
     return crossings, warnings
+
+
+def grows_from_rest(problem: Problem, onset: Crossing) -> bool:
+    """Whether a flutter onset's root grows from 0+ m/s: followed back to 0 m/s (inverse iteration
+    from its vector), it is undamped there (|Re s| within the rounding level of A(0)) and its damping
+    rises at once, Re s'(0) > 0 with s' = y^H A'(0) x / y^H x (first-order perturbation, Wilkinson,
+    *The Algebraic Eigenvalue Problem*, sec. 2.8) beyond the slope's own rounding,
+    eps ||A'(0)||_F / |y^H x| (unit x and y). Such a root's growth is first seen where it exceeds
+    the rounding level, some tolerances above 0 m/s, but it starts at 0+. False also where inverse
+    iteration from the onset does not settle on one root at rest (an onset far from rest, whose root
+    has moved among others)."""
+    if onset.vector is None:
+        return False
+    matrix = problem.matrix
+    found = nearest_eigenpair(matrix.at(0.0), complex(0.0, 2 * np.pi * onset.frequency_hz), onset.vector)
+    if found is None:
+        return False
+    root, right, left = found
+    rate, slope = np.vdot(left, right), matrix.slope(0.0)
+    level = np.finfo(float).eps * np.linalg.norm(slope) / abs(rate)
+    return bool(abs(root.real) <= matrix.rounding(0.0) and (np.vdot(left, slope @ right) / rate).real > level)
 
 
 def damping_resolution(certified: Certified, limit: float) -> float:

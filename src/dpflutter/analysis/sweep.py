@@ -55,7 +55,7 @@ def analyze(model: Model, case: str = "coupled", speeds: np.ndarray | None = Non
     (by default a basis grown until the critical speeds converge: :mod:`dpflutter.analysis.basis`).
     progress: called as ``progress(done, total)`` with the speeds solved so far (a progress bar).
     """
-    problem, choice, _ = prepare(model, case)
+    problem, choice, _ = prepare(model, case, speeds=speeds)
     return replace(solve(problem, speeds, progress), basis=choice)
 
 
