@@ -13,7 +13,7 @@ vectors and LAPACK's copy, 2 x 16). n_b is the size of the structural basis the 
 ``analysis.reduced_modes`` when it is a number, the full order (``schema.structural_dofs``: 12 per
 element less the rigid law components' constraints, 2 per propeller) for ``full``, and for ``auto`` the first basis
 of the choice, m + 4 modes (``analysis.basis.MARGIN_MODES``), capped at full order (a model that
-needs a larger basis takes more: the refusal at half the memory leaves room for one doubling).
+needs a larger basis takes more: the refusal at half the memory leaves room for a state about 1.4 times the first basis's).
 m = ``analysis.tracked_modes``; s = speed_points + 101 + 1 bounds the tracking grid (the requested
 speeds, at most ``MIN_TRACKING`` = 101 uniform speeds filling below and between them, and 0 m/s).
 

@@ -557,8 +557,8 @@ class Analysis(Strict):
     tracked_modes: Whole = Field(10, ge=1, le=MAX_TRACKED_MODES, description="count; number of lowest structural modes tracked in the sweep and named in its table (the critical speed counts every root, tracked or not: docs/theory.md sec. 6).")
     reduced_modes: Annotated[Whole, Field(ge=1, le=100000)] | Literal["auto", "full"] = Field(
         "auto",
-        description="count; in-vacuo modes the structure is projected on. 'auto': grow the basis until the critical "
-        "speeds move by less than speed_tolerance (docs/theory.md, sec. 6); 'full': no reduction; a number: that many.",
+        description="count; in-vacuo modes the structure is projected on. 'auto': grow the basis until its first onsets lie "
+        "within half the speed_tolerance of the full order's (docs/theory.md, sec. 6); 'full': no reduction; a number: that many.",
     )
     speed_tolerance: Real = Field(0.01, gt=0.0, le=10.0, description="m/s; critical speeds are refined to this.")
     frequency_limit: Real | None = Field(
