@@ -139,6 +139,10 @@ REGRESSIONS = {
     # seed 43, stand-in, variant 434: the root to locate had Re s = 0.47 1/s at the bracket's start,
     # within its own error there but above the interval's threshold: Brent had no bracket (an error)
     "neutral_root_at_bracket_start.yaml": "a root neutral within its error at a bracket's start",
+    # seed 91, stand-in, variant 13: a 14-mode basis answered 196.576 m/s against the full order's
+    # 196.428 m/s; the check of the basis on the full order used the global rounding level, which the
+    # stand-in raises above the full order's whirl root's growth (0.0016 1/s at 196.476 m/s)
+    "standin_basis_checked_at_global_rounding.yaml": "a basis checked against a global rounding level",
 }
 
 

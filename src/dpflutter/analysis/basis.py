@@ -20,6 +20,7 @@ import numpy as np
 
 from dpflutter.analysis.problem import Problem
 from dpflutter.solve.bracket import bracketed_root
+from dpflutter.solve.certified import ANY, snapshots
 from dpflutter.solve.critical import divergence_crossing, relative_growth
 from dpflutter.solve.inverse import nearest_eigenvalue
 from dpflutter.solve.tracking import eigenvalues
@@ -167,7 +168,7 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
                 found = nearest_eigenvalue(matrix.at(u), predicted(u), start)
                 if found is None:
                     raise _Unconfirmed
-                return float(relative_growth(found[0], matrix.rounding(u)))
+                return float(relative_growth(found[0]))  # its zero, as the certified search locates an onset
 
             try:
                 lo, hi = growth(bracket_speeds[0]), growth(bracket_speeds[1])
@@ -183,10 +184,21 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
             speed = divergence_crossing(matrix, (*bracket_speeds, *signs), True, CONFIRM_PRECISION * tolerance).speed
         change = max(change, abs(speed - c.speed))
     first = min((c.speed for c in onsets), default=float(result.speeds[-1]))
-    check = CONFIRM_SPEEDS * (first - half)
-    if np.any(eigenvalues(matrix, check).real > matrix.rounding(check)[:, None]):
+    if grows_at(large, CONFIRM_SPEEDS * (first - half)):
         return float("inf")
     return change
+
+
+def grows_at(problem: Problem, speeds: np.ndarray) -> bool:
+    """Whether a root of ``problem`` within its frequency limit certainly grows at one of ``speeds``
+    (m/s): its cluster of error disks in Re s > 0, each root with its own error bound, as the
+    certified search counts (:meth:`dpflutter.solve.certified.Snapshot.growing`; a stand-in
+    stiffness raises a global rounding level far above a low root's own error). Eigenvalues alone
+    first: a growing root has Re s > 0, and where none has, no eigenvectors are needed for the bounds."""
+    matrix = problem.matrix
+    if not np.any(eigenvalues(matrix, speeds).real > 0):
+        return False
+    return any(s.growing(ANY, problem.frequency_limit).any() for s in snapshots(matrix, speeds))
 
 
 def _predicted_root(matrix, onset):
