@@ -78,7 +78,7 @@ def test_sweep_takes_the_spectra_its_basis_search_solved(model, monkeypatch):
     from dpflutter.analysis import search, solve
     from dpflutter.analysis.basis import prepare
     from dpflutter.analysis.problem import Problem
-    from dpflutter.analysis.sweep import sweep_speeds, tracking_grid
+    from dpflutter.analysis.grid import sweep_speeds, tracking_grid
 
     problem, _, found = prepare(model, "coupled")
     assert found is not None and problem.basis_size is not None

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dpflutter.analysis.fast import search as fast_search
 from dpflutter.analysis.problem import Problem
 from dpflutter.solve.bracket import bracketed_root
 from dpflutter.solve.certified import ANY, snapshots
@@ -79,9 +80,7 @@ def prepare(model: Model, case: str, search=None, searched: bool = False, speeds
     called as ``search(problem, speeds)``; speeds: the speeds the problem will be analysed at, m/s
     (default the model's sweep): the basis is confirmed over the same range, from 0 m/s to their top.
     """
-    if search is None:
-        from dpflutter.analysis.fast import search
-    problem, choice, result = _choose_basis(model, case, search, speeds)
+    problem, choice, result = _choose_basis(model, case, search or fast_search, speeds)
     if result is None and searched:
         result = search(problem, speeds)
     return problem, choice, result

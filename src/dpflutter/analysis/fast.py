@@ -1,17 +1,13 @@
-"""The fast critical-speed search behind design studies: first onsets only, on a coarse grid."""
+"""The fast critical-speed search: first onsets only, on a coarse grid (behind the basis choice and design studies)."""
 
 from __future__ import annotations
 
-from functools import partial
-
 import numpy as np
 
-from dpflutter.analysis.basis import prepare
+from dpflutter.analysis.grid import sweep_speeds, tracking_grid
 from dpflutter.analysis.problem import Problem
-from dpflutter.analysis.result import FlutterResult
-from dpflutter.analysis.sweep import result, sweep_speeds, tracking_grid
+from dpflutter.analysis.result import FlutterResult, from_crossings
 from dpflutter.analysis.threads import small_problem_threads
-from dpflutter.model.schema import Model
 from dpflutter.solve.search import certified_crossings, certified_onsets, first_onsets
 
 
@@ -42,24 +38,4 @@ def search(problem: Problem, speeds: np.ndarray | None = None, curves: bool = Tr
         roots = np.zeros((grid.size, 0), dtype=complex)
     problem.certified[float(speeds[-1])] = certified  # for a full sweep of the same problem to take
     inside = grid >= speeds[0]
-    return result(problem, grid[inside], roots[inside], onsets, name_modes=False, certified=certified)
-
-
-#: The keys of :func:`critical_speeds`: the summary less the per-mode lists.
-CRITICAL_KEYS = (
-    "critical_speed", "critical_type", "critical_frequency_hz", "critical_mode",
-    "flutter_speed", "flutter_frequency_hz", "flutter_mode", "divergence_speed",
-)
-
-
-def critical_speeds(model: Model, case: str = "coupled") -> dict:
-    """Critical, flutter and divergence speeds of one configuration, without the curves.
-
-    The entry point of design studies: returns the JSON summary of :meth:`FlutterResult.summary`
-    less the per-mode lists. Same answer as :func:`dpflutter.analysis.analyze` within the
-    model's speed tolerance (tests/test_analysis_fast.py), computed by the fast :func:`search`
-    on the basis :func:`dpflutter.analysis.basis.prepare` chooses.
-    """
-    problem, choice, result = prepare(model, case, partial(search, curves=False), searched=True)
-    summary = result.summary()
-    return {k: summary[k] for k in CRITICAL_KEYS}
+    return from_crossings(problem, grid[inside], roots[inside], onsets, name_modes=False, certified=certified)

@@ -7,12 +7,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from dpflutter.analysis.basis import BasisChoice
+from dpflutter.analysis.findings import findings
 from dpflutter.coupling.participation import Participation
-from dpflutter.coupling.system import lattice_summary
+from dpflutter.coupling.system import air_density, lattice_summary
+from dpflutter.solve.certified import Certified
 from dpflutter.solve.critical import Crossing, first_onset
 
 if TYPE_CHECKING:
+    from dpflutter.analysis.basis import BasisChoice
     from dpflutter.analysis.problem import Problem
 
 
@@ -45,7 +47,7 @@ class FlutterResult:
     participations: list[Participation | None] = field(default_factory=list)  # per crossing
     mode_participations: list[Participation] = field(default_factory=list)  # per tracked mode, at 0 m/s
     warnings: list[str] = field(default_factory=list)
-    basis: BasisChoice | None = None  # the reduced basis used and its convergence estimate
+    basis: "BasisChoice | None" = None  # the reduced basis used and its convergence estimate
     #: the prepared problem the result was solved from (for the mode shapes of :meth:`to_xarray`)
     problem: "Problem | None" = field(default=None, repr=False, compare=False)
 
@@ -177,3 +179,38 @@ class FlutterResult:
             "basis": self.basis.as_dict() if self.basis is not None else None,
             "warnings": list(self.warnings),
         }
+
+
+def from_crossings(problem: "Problem", speeds: np.ndarray, roots: np.ndarray, found: list, name_modes: bool = True,
+           certified: Certified | None = None) -> FlutterResult:
+    """The result of an analysis from its crossings: names of the tracked modes and of each crossing from their shapes, warnings.
+
+    name_modes: False leaves the tracked modes numbered only (the fast search of design studies
+    reports the crossings' modes, which are still named from their shapes); certified: the
+    certified search's result (growth beyond the frequency limit is warned about). roots with
+    no column: no mode was tracked (nor is one listed, nor are the roots at 0 m/s solved for it).
+    """
+    model = problem.model
+    if roots.shape[1] == 0:
+        modes, names, start_frequencies = [], [], np.zeros(0)
+    else:
+        start = problem.start
+        modes = [problem.participation(start.vectors[:, k], start.left_of(k)) for k in range(start.roots.size)] if name_modes else []
+        names = [p.name for p in modes] if name_modes else [f"mode {k + 1}" for k in range(start.roots.size)]
+        start_frequencies = np.abs(start.roots.imag) / (2 * np.pi)
+    crossings, warnings = findings(problem, found, speeds, certified)
+    return FlutterResult(
+        name=model.name,
+        case=problem.case,
+        density=air_density(model),
+        speeds=speeds,
+        roots=roots,
+        mode_names=names,
+        natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
+        start_frequencies_hz=start_frequencies,
+        crossings=crossings,
+        participations=[problem.participation(c.vector, c.left) if c.vector is not None else None for c in crossings],
+        mode_participations=modes,
+        warnings=warnings,
+        problem=problem,
+    )

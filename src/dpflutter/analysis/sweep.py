@@ -7,42 +7,15 @@ from dataclasses import replace
 import numpy as np
 
 from dpflutter.analysis.basis import prepare
-from dpflutter.analysis.findings import findings
+from dpflutter.analysis.grid import sweep_speeds, tracking_grid
 from dpflutter.analysis.problem import Problem
-from dpflutter.analysis.result import FlutterResult
+from dpflutter.analysis.result import FlutterResult, from_crossings
 from dpflutter.analysis.threads import small_problem_threads
-from dpflutter.coupling.system import air_density
 from dpflutter.model.schema import Model
 from dpflutter.solve.certified import Certified
 from dpflutter.solve.critical import Crossing, divergence_crossings, flutter_crossings
 from dpflutter.solve.search import certified_onsets, crossing
 from dpflutter.solve.tracking import spectra, track
-
-#: The tracking grid has at least this many uniform speeds from 0 m/s to the top speed: a
-#: coarse requested grid (it only says where to tabulate) must not hide an instability.
-MIN_TRACKING = 101
-
-
-def sweep_speeds(model: Model) -> np.ndarray:
-    """The model's sweep grid, m/s: ``flight.speed_points`` uniform speeds over ``speed_range``."""
-    lo, hi = model.flight.speed_range
-    return np.linspace(lo, hi, model.flight.speed_points)
-
-
-def tracking_grid(speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The speeds the modes are tracked on, from 0 m/s, and the indices of ``speeds`` in it.
-
-    The requested speeds, plus a uniform grid of MIN_TRACKING speeds from 0 to the top speed
-    wherever the requested grid is coarser than that (below the range, and between its points).
-    """
-    speeds = np.asarray(speeds, dtype=float)
-    uniform = np.linspace(0.0, float(speeds[-1]), MIN_TRACKING)
-    spacing = uniform[1] - uniform[0]
-    gaps = np.diff(np.concatenate([[0.0], speeds]))
-    coarse = np.concatenate([[0.0], speeds])[np.flatnonzero(gaps > spacing)]  # starts of the coarse gaps
-    fill = uniform[np.any((uniform[:, None] > coarse[None, :]) & (uniform[:, None] < coarse[None, :] + gaps[gaps > spacing][None, :]), axis=1)]
-    grid = np.unique(np.concatenate([[0.0], fill, speeds]))
-    return grid, np.searchsorted(grid, speeds)
 
 
 def analyze(model: Model, case: str = "coupled", speeds: np.ndarray | None = None, progress=None) -> FlutterResult:
@@ -90,7 +63,7 @@ def solve(problem: Problem, speeds: np.ndarray | None = None, progress=None) -> 
     found = flutter_crossings(problem.matrix, grid, tracked.roots, tol, tracked.vectors)
     found += divergence_crossings(problem.matrix, grid, every, tol)
     found = certified_first(found, certified, grid, tracked, problem.frequency_limit, tol)
-    return result(problem, speeds, tracked.roots[requested], found, certified=certified)
+    return from_crossings(problem, speeds, tracked.roots[requested], found, certified=certified)
 
 
 def certified_first(found: list[Crossing], certified: Certified, grid: np.ndarray, tracked, limit: float,
@@ -108,38 +81,3 @@ def certified_first(found: list[Crossing], certified: Certified, grid: np.ndarra
         if onset is not None:
             found.append(crossing(onset, grid, tracked))
     return sorted(found, key=lambda c: c.speed)
-
-
-def result(problem: Problem, speeds: np.ndarray, roots: np.ndarray, found: list, name_modes: bool = True,
-           certified: Certified | None = None) -> FlutterResult:
-    """Assemble the result: names of the tracked modes and of each crossing from their shapes, warnings.
-
-    name_modes: False leaves the tracked modes numbered only (the fast search of design studies
-    reports the crossings' modes, which are still named from their shapes); certified: the
-    certified search's result (growth beyond the frequency limit is warned about). roots with
-    no column: no mode was tracked (nor is one listed, nor are the roots at 0 m/s solved for it).
-    """
-    model = problem.model
-    if roots.shape[1] == 0:
-        modes, names, start_frequencies = [], [], np.zeros(0)
-    else:
-        start = problem.start
-        modes = [problem.participation(start.vectors[:, k], start.left_of(k)) for k in range(start.roots.size)] if name_modes else []
-        names = [p.name for p in modes] if name_modes else [f"mode {k + 1}" for k in range(start.roots.size)]
-        start_frequencies = np.abs(start.roots.imag) / (2 * np.pi)
-    crossings, warnings = findings(problem, found, speeds, certified)
-    return FlutterResult(
-        name=model.name,
-        case=problem.case,
-        density=air_density(model),
-        speeds=speeds,
-        roots=roots,
-        mode_names=names,
-        natural_frequencies_hz=problem.vacuum_modes.frequencies_hz,
-        start_frequencies_hz=start_frequencies,
-        crossings=crossings,
-        participations=[problem.participation(c.vector, c.left) if c.vector is not None else None for c in crossings],
-        mode_participations=modes,
-        warnings=warnings,
-        problem=problem,
-    )

@@ -40,7 +40,7 @@ MEMORY_FRACTION = 0.5
 GIB = 1024.0**3
 #: Extra modes of the first ``auto`` basis beyond the tracked ones (analysis.basis.MARGIN_MODES).
 MARGIN_MODES = 4
-#: Most uniform speeds the tracking grid adds to the requested ones (analysis.sweep.MIN_TRACKING).
+#: Most uniform speeds the tracking grid adds to the requested ones (analysis.grid.MIN_TRACKING).
 MIN_TRACKING = 101
 
 
