@@ -80,7 +80,8 @@ def prepare(model: Model, case: str, search=None, searched: bool = False, speeds
     called as ``search(problem, speeds)``; speeds: the speeds the problem will be analysed at, m/s
     (default the model's sweep): the basis is confirmed over the same range, from 0 m/s to their top.
     """
-    problem, choice, result = _choose_basis(model, case, search or fast_search, speeds)
+    search = fast_search if search is None else search
+    problem, choice, result = _choose_basis(model, case, search, speeds)
     if result is None and searched:
         result = search(problem, speeds)
     return problem, choice, result
