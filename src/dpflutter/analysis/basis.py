@@ -66,7 +66,7 @@ class BasisChoice:
         if self.modes is None and self.estimate is None:
             return f"full order ({self.full_modes} structural coordinates)"
         size = f"{self.modes} of {self.full_modes} in-vacuo modes" if self.modes is not None else f"full order ({self.full_modes})"
-        check = f", first onsets within {self.estimate:.3g} m/s of the full order" if self.estimate is not None else ""
+        check = f", onsets within {self.estimate:.3g} m/s of full order" if self.estimate is not None else ""
         return f"{size}{check}"
 
 
