@@ -143,6 +143,10 @@ REGRESSIONS = {
     # 196.428 m/s; the check of the basis on the full order used the global rounding level, which the
     # stand-in raises above the full order's whirl root's growth (0.0016 1/s at 196.476 m/s)
     "standin_basis_checked_at_global_rounding.yaml": "a basis checked against a global rounding level",
+    # benchmarks/run.py's 6-propeller wing: a 16-mode basis answered 103.649 m/s, confirmed on the full
+    # order for its own root; the full order's other whirl root grows from 103.628 m/s, between the
+    # check for growing roots (10 tolerances below the answer) and the answer
+    "identical_whirl_roots_within_the_bracket.yaml": "another root growing just below the basis's onset",
 }
 
 

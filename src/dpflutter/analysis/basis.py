@@ -2,7 +2,7 @@
 
 ``analysis.reduced_modes: auto`` (the default) analyses on the first n in-vacuo modes of the
 structure (Petrov-Galerkin projection on the right and left modes, :mod:`dpflutter.solve.reduction`;
-the lag states that the modes drive are kept). n starts at the tracked modes plus MARGIN_MODES and
+the lag states that the modes drive are kept). n starts at the tracked modes (whole clusters) plus MARGIN_MODES and
 grows by GROWTH until the first flutter and divergence onsets of a size are confirmed on the full
 order within BASIS_SHARE of ``analysis.speed_tolerance`` (:func:`confirmed`: each onset refined
 again on the full order from the basis's root and vector, and no growing root of the full order
@@ -27,8 +27,9 @@ from dpflutter.solve.inverse import nearest_eigenvalue
 from dpflutter.solve.tracking import eigenvalues
 from dpflutter.model.schema import Model
 
-#: The first basis has this many modes more than analysis.tracked_modes (so that no tracked mode
-#: is the basis's last).
+#: The first basis has this many modes more than analysis.tracked_modes, counted from the end of
+#: the cluster the last tracked mode belongs to (so that no tracked mode is the basis's last: 16
+#: identical propellers put 30 modes within 1 % of 7 Hz, and the first basis is 36 modes, not 32).
 MARGIN_MODES = 4
 #: Each further size has this many times the modes of the last (rounded up). Every size tried is
 #: checked against the full order, so the factor only trades the searches of sizes that fail (their
@@ -98,7 +99,8 @@ def _choose_basis(model: Model, case: str, search, speeds: np.ndarray | None):
         problem = full.reduced(setting)
         return problem, BasisChoice(problem.basis_size, n_full, None), None
     tolerance = model.analysis.speed_tolerance
-    size, tried = model.analysis.tracked_modes + MARGIN_MODES, []
+    tracked = full.reduced(model.analysis.tracked_modes).basis_size  # the tracked modes, clusters whole
+    size, tried = (n_full if tracked is None else tracked) + MARGIN_MODES, []
     while True:
         problem = full.reduced(size if size < n_full else None)
         if problem.basis_size is None:
@@ -147,9 +149,10 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
 
     Each first onset (flutter and divergence) is refined again on the large problem from the small
     basis's root and vector, in a bracket of CONFIRM_BRACKET tolerances around it; and the large
-    problem must have no growing root below the first onset (checked at CONFIRM_SPEEDS of it, with
-    dense spectra), else a root it has and the small one lacks could come first. inf sends the
-    caller to a larger basis. A few inverse iterations and two dense solves: a fraction of a search.
+    problem must have no growing root below the first onset (checked at CONFIRM_SPEEDS of it less
+    one tolerance), else a root it has and the small one lacks, or puts later, could come first.
+    inf sends the caller to a larger basis. A few inverse iterations and two dense solves: a
+    fraction of a search.
     """
     matrix = large.matrix
     onsets = [c for c in (result.flutter, result.divergence) if c is not None]
@@ -184,7 +187,7 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
             speed = divergence_crossing(matrix, (*bracket_speeds, *signs), True, CONFIRM_PRECISION * tolerance).speed
         change = max(change, abs(speed - c.speed))
     first = min((c.speed for c in onsets), default=float(result.speeds[-1]))
-    if grows_at(large, CONFIRM_SPEEDS * (first - half)):
+    if grows_at(large, CONFIRM_SPEEDS * (first - tolerance)):
         return float("inf")
     return change
 
@@ -223,5 +226,9 @@ class _Unconfirmed(Exception):
 
 #: Half-width of the bracket, in speed tolerances, in which an onset is refined on the larger basis.
 CONFIRM_BRACKET = 10
-#: Shares of the first onset's speed at which the larger basis must have no growing root.
+#: Shares of (the first onset's speed less one speed tolerance) at which the larger problem must have
+#: no growing root: one tolerance below, a root that the basis lacks or puts later than the larger
+#: problem does, and which grows first there, is seen unless it is within the tolerance of the
+#: answer (the 6-propeller wing on 16 modes answered 103.649 m/s, its other whirl root starting
+#: at 103.628 m/s on the full order); at half of it, one that grows far below.
 CONFIRM_SPEEDS = np.array([0.5, 1.0])
