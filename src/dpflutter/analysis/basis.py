@@ -34,8 +34,8 @@ MARGIN_MODES = 4
 #: Each further size has this many times the modes of the last (rounded up). Every size tried is
 #: checked against the full order, so the factor only trades the searches of sizes that fail (their
 #: cost summed over the sizes is about 1 / (1 - GROWTH^-3) times the last one's) against the overshoot of
-#: the size kept (a sweep's cost grows as its cube, up to GROWTH^3): 1.25 keeps 18 to 23 modes on the
-#: 4- and 6-propeller wings and 40 on the 16-propeller one, where doubling kept 28 and the full order.
+#: the size kept (a sweep's cost grows as its cube, up to GROWTH^3): 1.25 keeps 23 and 20 modes on the
+#: benchmark's 4- and 6-propeller wings, where doubling kept 28.
 GROWTH = 1.25
 #: Share of analysis.speed_tolerance that the basis may spend: an onset is reported within half the
 #: tolerance of the basis's own (the middle of a bracket one tolerance wide), so that the basis's
