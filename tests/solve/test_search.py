@@ -12,7 +12,7 @@ import pytest
 from dpflutter.solve.critical import divergence_crossings, flutter_crossings
 from dpflutter.solve.parametric import Power, SecondOrderSystem
 from dpflutter.solve.search import coarse_grid, first_onsets
-from dpflutter.solve.tracking import eigenvalues, track, upper_half
+from dpflutter.solve.tracking import eigenvalues, track, upper
 
 K, C0, C1 = 400.0, 2.0, 0.02  # flutter at 100 m/s, 20/(2 pi) Hz
 K0, K1, D = 900.0, 0.037, 30.0  # divergence at 155.96 m/s (not on a grid speed)
@@ -32,7 +32,7 @@ def searched():
     matrix = system().state_matrix()
     speeds = np.concatenate([[0.0], np.linspace(10.0, 300.0, 146)])  # tracked from 0 m/s
     roots0 = eigenvalues(matrix, np.array([0.0]))[0]
-    start = upper_half(roots0)
+    start = upper(roots0)[0]
     start = start[start.imag > 0]
     return matrix, speeds, first_onsets(matrix, speeds, start, None, TOLERANCE)
 
@@ -63,7 +63,7 @@ def test_search_agrees_with_the_full_grid(searched):
     matrix, speeds, (_, _, onsets, _) = searched
     grid = speeds
     roots = eigenvalues(matrix, grid)
-    start = upper_half(roots[0])
+    start = upper(roots[0])[0]
     tracked = track(matrix, grid, start[start.imag > 0]).roots
     full = flutter_crossings(matrix, grid, tracked, TOLERANCE) + divergence_crossings(matrix, grid, roots, TOLERANCE)
     for kind in ("flutter", "divergence"):
@@ -87,7 +87,7 @@ def test_a_hump_inside_one_coarse_interval_is_found():
     matrix = s.state_matrix()
     speeds = np.linspace(0.0, 300.0, 151)  # 2 m/s: coarse grid 0, 20, 40, 60, ...
     roots0 = eigenvalues(matrix, np.array([0.0]))[0]
-    start = upper_half(roots0)
+    start = upper(roots0)[0]
     start = start[start.imag > 0]
     grid, tracked, onsets, _ = first_onsets(matrix, speeds, start, None, TOLERANCE)
     assert 40.0 in grid and 60.0 in grid and not np.any((grid > 40.0) & (grid < 60.0))
@@ -114,7 +114,7 @@ def test_a_defective_root_on_the_coarse_grid_leaves_the_search_working():
     matrix = s.state_matrix()
     speeds = np.linspace(0.0, 200.0, 101)
     roots0 = eigenvalues(matrix, np.array([1.0]))[0]  # start just off the double root
-    start = upper_half(roots0)[:1]
+    start = upper(roots0)[0][:1]
     _, _, onsets, _ = first_onsets(matrix, speeds, start, None, TOLERANCE)
     flutter = [c for c in onsets if c.kind == "flutter"]
     assert len(flutter) == 1 and abs(flutter[0].speed - 100.0) <= TOLERANCE

@@ -71,11 +71,6 @@ def _upper_mask(values: np.ndarray, rounding: float = 0.0) -> np.ndarray:
     return values.imag >= -(rounding + 1e-9 * np.maximum(np.abs(values), 1.0))
 
 
-def upper_half(roots: np.ndarray) -> np.ndarray:
-    """Roots with Im >= 0: one of each conjugate pair, and the real roots."""
-    return upper(roots)[0]
-
-
 def _assign(
     predicted: np.ndarray, previous: np.ndarray, values: np.ndarray, vectors: np.ndarray, rounding: float = 0.0
 ) -> tuple[np.ndarray, bool]:
