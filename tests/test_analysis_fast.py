@@ -99,22 +99,20 @@ def test_sweep_takes_the_spectra_its_basis_search_solved(model, monkeypatch):
     assert len(problem.solved_spectra) == reused
 
 
-def test_sixteen_identical_propellers_get_a_reduced_basis_checked_on_the_full_order(model):
-    # Sixteen identical propellers (dpflutter layouts' uniform layout) put 30 mount modes within 1 %
-    # of one frequency, and fifteen whirl roots start to grow within 2 m/s of one another. The basis
-    # is checked against the full order: its onsets located again there from its roots (inverse
-    # iteration shifted to the basis's root predicted by its slope, not to i 2 pi f, which lies among
-    # the cluster's roots) and no growing root of the full order one tolerance below them. Truth:
-    # the full order's own analysis; the default must be reduced, and within the tolerance of it.
-    from dpflutter.studies.layouts import layout_model
-
-    layout = layout_model(model, 16)
+def test_sixteen_identical_propellers_get_a_reduced_basis_checked_on_the_full_order():
+    # Sixteen identical propellers put 30 mount modes within 1 % of 7 Hz. The basis is checked
+    # against the full order: its onsets located again there from its roots, by inverse iteration
+    # shifted to the basis's root predicted by its slope (with the shift i 2 pi f, which lies among
+    # the cluster's roots, the iteration does not settle and every basis up to the full order is
+    # refused), and no growing root of the full order one tolerance below them. Truth: the full
+    # order's own analysis; the default must be reduced, and within the tolerance of it.
+    layout = dpflutter.load_model(Path(__file__).resolve().parent / "data" / "certified" / "sixteen_identical_propellers.yaml")
     default = analyze(layout)
     full = analyze(layout.model_copy(update={"analysis": layout.analysis.model_copy(update={"reduced_modes": "full"})}))
     assert default.basis.modes is not None and default.basis.modes < default.basis.full_modes
     assert default.basis.estimate <= 0.5 * layout.analysis.speed_tolerance
     a, b = default.summary(), full.summary()
-    assert a["critical_type"] == b["critical_type"]
+    assert a["critical_type"] == b["critical_type"] == "flutter"
     for key in ("critical_speed", "flutter_speed", "divergence_speed"):
         assert (a[key] is None) == (b[key] is None), key
         if a[key] is not None:
