@@ -197,9 +197,13 @@ def grows_at(problem: Problem, speeds: np.ndarray) -> bool:
     (m/s): its cluster of error disks in Re s > 0, each root with its own error bound, as the
     certified search counts (:meth:`dpflutter.solve.certified.Snapshot.growing`; a stand-in
     stiffness raises a global rounding level far above a low root's own error). Eigenvalues alone
-    first: a growing root has Re s > 0, and where none has, no eigenvectors are needed for the bounds."""
+    first: a root that can be counted as growing has Re s > e >= 0 and lies within the limit, or is
+    real, |Im s| <= sqrt(e |s|) + e < sqrt(Re s |s|) + Re s; where none may be, no eigenvectors are
+    needed for the bounds (roots beyond the limit, neutral within rounding, often have Re s > 0)."""
     matrix = problem.matrix
-    if not np.any(eigenvalues(matrix, speeds).real > 0):
+    values = eigenvalues(matrix, speeds)
+    re, im = values.real, np.abs(values.imag)
+    if not np.any((re > 0) & ((im <= problem.frequency_limit) | (im <= np.sqrt(np.maximum(re, 0) * np.abs(values)) + re))):
         return False
     return any(s.growing(ANY, problem.frequency_limit).any() for s in snapshots(matrix, speeds))
 
