@@ -33,10 +33,11 @@ from dpflutter.model.schema import Model
 MARGIN_MODES = 4
 #: Each further size has this many times the modes of the last (rounded up). Every size tried is
 #: checked against the full order, so the factor only trades the searches of sizes that fail (their
-#: cost summed over the sizes is about 1 / (1 - GROWTH^-3) times the last one's) against the overshoot of
-#: the size kept (a sweep's cost grows as its cube, up to GROWTH^3): 1.25 keeps 23 and 20 modes on the
-#: benchmark's 4- and 6-propeller wings, where doubling kept 28.
-GROWTH = 1.25
+#: cost summed over the sizes is about 1 / (1 - GROWTH^-3) times the last one's) against the
+#: overshoot of the size kept (a sweep's cost grows as its cube, up to GROWTH^3). Measured on the
+#: benchmark's 4-propeller wing (default over floor, three runs): 1.01-1.02 with 1.5 (14, 21 modes
+#: tried), 1.34-1.47 with 1.25 (14, 18, 23); the 6- and 16-propeller wings the same within the noise.
+GROWTH = 1.5
 #: Share of analysis.speed_tolerance that the basis may spend: an onset is reported within half the
 #: tolerance of the basis's own (the middle of a bracket one tolerance wide), so that the basis's
 #: error, measured against the full order, may take the other half for the answer to stay
