@@ -123,42 +123,32 @@ def near_rest(result, tolerance: float) -> bool:
     return any(c.speed <= CONFIRM_BRACKET * tolerance for c in (result.flutter, result.divergence) if c is not None)
 
 
-def lift(small: Problem, large: Problem, vector: np.ndarray) -> np.ndarray:
-    """A state vector of the small basis in the coordinates of the large one (same in-vacuo modes).
+def lift(basis: Problem, vector: np.ndarray) -> np.ndarray:
+    """A state vector of the reduced ``basis`` in the full order's coordinates, [q, q', z].
 
-    States are [q, q', z]: the small basis's first n modes are the large one's first n; the full
-    order's coordinates are the modes' shapes times their amplitudes; compressed lag states
-    (:func:`dpflutter.solve.reduction.lag_basis`) are expanded to the assembled system's and
-    taken to the large basis's (whose driven lag states include the small one's).
+    q and q' are the modes' shapes times their amplitudes; compressed lag states
+    (:func:`dpflutter.solve.reduction.lag_basis`) are expanded to the assembled system's.
     """
-    ns, nl = small.solver_system.n, large.solver_system.n
-    eta, rate, lag = vector[:ns], vector[ns : 2 * ns], vector[2 * ns :]
-    if small.solver_system.lag_expansion is not None:
-        lag = small.solver_system.lag_expansion @ lag
-    if large.solver_system.lag_expansion is not None:
-        lag = large.solver_system.lag_expansion.T @ lag
-    if large.basis_size is None:
-        shapes = large.vacuum_modes.shapes[:, :ns]
-        return np.concatenate([shapes @ eta, shapes @ rate, lag])
-    pad = np.zeros(nl - ns, dtype=vector.dtype)
-    return np.concatenate([eta, pad, rate, pad, lag])
+    n = basis.solver_system.n
+    eta, rate, lag = vector[:n], vector[n : 2 * n], vector[2 * n :]
+    if basis.solver_system.lag_expansion is not None:
+        lag = basis.solver_system.lag_expansion @ lag
+    shapes = basis.vacuum_modes.shapes[:, :n]
+    return np.concatenate([shapes @ eta, shapes @ rate, lag])
 
 
-def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float:
-    """How far the small basis's first onsets move on the large problem (the full order, or a basis
-    holding the small one's modes), m/s (inf: not confirmed).
+def confirmed(basis: Problem, full: Problem, result, tolerance: float) -> float:
+    """How far the reduced basis's first onsets move on the full order, m/s (inf: not confirmed).
 
-    Each first onset (flutter and divergence) is refined again on the large problem from the small
-    basis's root and vector, in a bracket of CONFIRM_BRACKET tolerances around it; and the large
-    problem must have no growing root below the first onset (checked at CONFIRM_SPEEDS of it less
-    one tolerance), else a root it has and the small one lacks, or puts later, could come first.
-    inf sends the caller to a larger basis. A few inverse iterations and two dense solves: a
-    fraction of a search.
+    Each first onset (flutter and divergence) of ``result`` (the basis's search, none of its onsets
+    :func:`near_rest`) is refined again on the full order from the basis's root and vector, in a
+    bracket of CONFIRM_BRACKET tolerances around it; and the full order must have no growing root
+    below the first onset (checked at CONFIRM_SPEEDS of it less one tolerance), else a root it has
+    and the basis lacks, or puts later, could come first. inf sends the caller to a larger basis.
+    A few inverse iterations and two dense solves: a fraction of a search.
     """
-    matrix = large.matrix
+    matrix = full.matrix
     onsets = [c for c in (result.flutter, result.divergence) if c is not None]
-    if near_rest(result, tolerance):
-        return float("inf")
     half = CONFIRM_BRACKET * tolerance
     change = 0.0
     for c in onsets:
@@ -166,7 +156,7 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
         if c.kind == "flutter":
             if c.vector is None:
                 return float("inf")
-            start, predicted = lift(small, large, c.vector), _predicted_root(small.matrix, c)
+            start, predicted = lift(basis, c.vector), _predicted_root(basis.matrix, c)
 
             def growth(u: float) -> float:
                 found = nearest_eigenvalue(matrix.at(u), predicted(u), start)
@@ -188,7 +178,7 @@ def confirmed(small: Problem, large: Problem, result, tolerance: float) -> float
             speed = divergence_crossing(matrix, (*bracket_speeds, *signs), True, CONFIRM_PRECISION * tolerance).speed
         change = max(change, abs(speed - c.speed))
     first = min((c.speed for c in onsets), default=float(result.speeds[-1]))
-    if grows_at(large, CONFIRM_SPEEDS * (first - tolerance)):
+    if grows_at(full, CONFIRM_SPEEDS * (first - tolerance)):
         return float("inf")
     return change
 
@@ -210,10 +200,10 @@ def grows_at(problem: Problem, speeds: np.ndarray) -> bool:
 
 
 def _predicted_root(matrix, onset):
-    """The small basis's flutter root near its onset as a function of speed (m/s -> 1/s): the
+    """The reduced basis's flutter root near its onset as a function of speed (m/s -> 1/s): the
     two-sided Rayleigh quotient of the onset's right and left vectors, extended by its first-order
     slope y^H A' x / y^H x (Wilkinson, *The Algebraic Eigenvalue Problem*, sec. 2.8). The shift for
-    the large problem's inverse iteration: nearer its root than a cluster's other roots are (identical
+    the full order's inverse iteration: nearer its root than a cluster's other roots are (identical
     propellers' whirl roots lie within 1 % of each other), where i 2 pi f alone lies among them.
     Without a left vector: i 2 pi f."""
     x, y = onset.vector, onset.left
@@ -229,11 +219,11 @@ class _Unconfirmed(Exception):
     """Inverse iteration did not settle on one root: the onset is not confirmed."""
 
 
-#: Half-width of the bracket, in speed tolerances, in which an onset is refined on the larger basis.
+#: Half-width of the bracket, in speed tolerances, in which an onset is refined on the full order.
 CONFIRM_BRACKET = 10
-#: Shares of (the first onset's speed less one speed tolerance) at which the larger problem must have
-#: no growing root: one tolerance below, a root that the basis lacks or puts later than the larger
-#: problem does, and which grows first there, is seen unless it is within the tolerance of the
+#: Shares of (the first onset's speed less one speed tolerance) at which the full order must have
+#: no growing root: one tolerance below, a root that the basis lacks or puts later than the full
+#: order does, and which grows first there, is seen unless it is within the tolerance of the
 #: answer (the 6-propeller wing on 16 modes answered 103.649 m/s, its other whirl root starting
 #: at 103.628 m/s on the full order); at half of it, one that grows far below.
 CONFIRM_SPEEDS = np.array([0.5, 1.0])
