@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.special import hankel2
 
-from dpflutter.aero.doublet_lattice import WingLattice, _panelaero
+from dpflutter.aero.doublet_lattice import PairGeometry, WingLattice, _panelaero, planar_increment, planar_steady
 from dpflutter.aero.lifting_surface import Planform
 
 
@@ -47,6 +47,55 @@ def test_steady_lift_equals_panelaero_vlm_and_dlm_at_small_frequency():
     assert abs(lift_small - lift_steady) <= 1e-6 * abs(reference)
     # and it is a lifting surface: below 2 pi S for this aspect ratio (A = 7.5)
     assert 0.6 * 2 * np.pi * wing.planform.area < reference < 2 * np.pi * wing.planform.area
+
+
+def rectangle(volumes=5, spanwise=3, chordwise=6) -> WingLattice:
+    """A rectangular wing of equal volumes: most (receiver, sender) pairs repeat one another."""
+    planform = Planform((0.0, 4.0), (-0.3, -0.3), (1.0, 1.0))
+    edges = np.linspace(0.0, 4.0, volumes + 1)
+    return WingLattice(planform, tuple(zip(edges[:-1], edges[1:])), spanwise, chordwise)
+
+
+def full_grid(wing: WingLattice) -> dict:
+    """A copy of both halves' grid for PanelAero (its VLM scales x in place)."""
+    return {name: value.copy() if isinstance(value, np.ndarray) else value for name, value in wing.aerogrid.items()}
+
+
+@pytest.mark.parametrize("wing", [lattice(), rectangle()], ids=["tapered", "rectangular"])
+@pytest.mark.parametrize("mach", [0.0, 0.6])
+def test_right_half_rows_equal_panelaeros_influence_matrices(wing, mach):
+    """Truth: PanelAero's own VLM.calc_Ajj and DLM.calc_Ajj (quartic) on the grid of both halves.
+    The right half's rows from the distinct pairs equal theirs to rounding: 1e-13 of the largest
+    entry (measured 2e-15; on the tapered wing, where no pair repeats, exactly). The rectangular
+    wing evaluates under 5 % of its pairs."""
+    vlm, dlm = _panelaero()
+    pairs, n = PairGeometry.of(wing), wing.size
+    with np.errstate(all="ignore"):
+        steady = vlm.calc_Ajj(full_grid(wing), mach)[0][n:]
+        rows = [(dlm.calc_Ajj(full_grid(wing), mach, k, method="quartic")[n:], planar_increment(dlm, pairs, mach, k))
+                for k in (0.5, 2.0)]
+    assert np.abs(planar_steady(pairs, mach)[pairs.index] - steady).max() <= 1e-13 * np.abs(steady).max()
+    for reference, distinct in rows:
+        assert np.abs(distinct[pairs.index] - reference).max() <= 1e-13 * np.abs(reference).max()
+    if wing.planform.chord_at(np.array([0.0]))[0] == wing.planform.chord_at(np.array([4.0]))[0]:
+        assert pairs.x.size < 0.05 * pairs.index.size
+
+
+def test_symmetric_rows_solve_the_mirrored_full_lattice():
+    """Truth: the inverse of the influence matrix of both halves (PanelAero), restricted to
+    symmetric motion (Q_RR + Q_RL P): the generalised forces from the right half's rows alone
+    agree to 1e-12 (measured 2e-16)."""
+    vlm, dlm = _panelaero()
+    wing, mach = lattice(), 0.3
+    d1, d2, t = wing.splines
+    load = t.T * wing.right("A")[None, :]
+    frequencies = np.array([0.0, 0.4, 1.5])
+    with np.errstate(all="ignore"):
+        steady = vlm.calc_Ajj(full_grid(wing), mach)[0]
+        reference = [load @ wing.symmetric(-np.linalg.inv(steady + (dlm.calc_Ajj(full_grid(wing), mach, k, method="quartic") if k else 0)))
+                     @ (d1 + 1j * k * d2) for k in frequencies]
+    forces = wing.generalised_forces(mach, frequencies)
+    assert np.abs(forces - np.array(reference)).max() <= 1e-12 * np.abs(forces).max()
 
 
 def test_splines_do_the_work_of_the_panel_loads():

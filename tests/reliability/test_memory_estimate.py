@@ -53,3 +53,35 @@ def test_the_largest_grids_are_refused_where_they_do_not_fit(monkeypatch):
     monkeypatch.setattr(resources, "available_memory", lambda: 24 * resources.GIB)
     with pytest.raises(ModelError, match=r"too large for this machine: .* \(limit 12\.0 GiB\)"):
         model_from_data(data, "m.yaml")
+
+
+@pytest.mark.parametrize("path, lattice", [("examples/hale.yaml", (2, 6)), ("examples/p2006t.yaml", (3, 8))],
+                         ids=["rectangular", "tapered"])
+def test_the_lattice_estimate_covers_what_its_tables_hold(path, lattice):
+    """Truth: tracemalloc's peak while the doublet lattice's tables are computed (every NumPy
+    array is traced). The estimate must not be below it (it is what refuses a lattice that does
+    not fit), nor more than 4 x above it where every pair of panels is distinct (the tapered
+    wing, as the estimate assumes; measured 1.2 x on 2 cores). The rectangular wing evaluates few
+    distinct pairs, so its estimate is higher (measured 6.3 x)."""
+    import tracemalloc
+    from pathlib import Path
+
+    import numpy as np
+
+    from dpflutter.aero.lattice_tables import REDUCED_FREQUENCIES
+    from dpflutter.coupling.system import wing_lattice, wing_structure
+    from dpflutter.model.resources import lattice_memory
+
+    data = dpflutter.load_model(Path(__file__).resolve().parents[2] / path).model_dump()
+    data["wing"].update(aerodynamic_model="doublet-lattice", lattice={"spanwise": lattice[0], "chordwise": lattice[1]})
+    model = model_from_data(data)
+    wing = wing_lattice(wing_structure(model.wing))
+    tracemalloc.start()
+    try:
+        wing.generalised_forces(0.0, np.asarray(REDUCED_FREQUENCIES))
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= lattice_memory(model)
+    if path.endswith("p2006t.yaml"):
+        assert lattice_memory(model) <= 4 * peak

@@ -148,44 +148,178 @@ class WingLattice:
         t[rows, ry] = -self.right("offset_l")[:, 0]
         return d1, d2, t
 
-    def symmetric(self, full: np.ndarray) -> np.ndarray:
-        """Right-half panel matrix of symmetric motion from a full-grid one: Q_RR + Q_RL P."""
+    def symmetric(self, full: np.ndarray, rows: bool = False) -> np.ndarray:
+        """Right-half panel matrix of symmetric motion from a full-grid one: M_RR + M_RL P (rows:
+        ``full`` holds the right half's rows only, (right panels, all panels))."""
         n = self.size
-        return full[n:, n:] + full[n:, self.mirror]
+        right = full if rows else full[n:]
+        return right[:, n:] + right[:, self.mirror]
 
     def generalised_forces(self, mach: float, frequencies: np.ndarray) -> np.ndarray:
         """Q(k) (len(frequencies), 2 nodes, 2 nodes), N (or N m) per Pa per unit (uz m, ry rad), at
         PanelAero frequencies k = omega / U (1/m) and Mach ``mach`` (module docstring).
 
-        The doublet-lattice kernels of the frequencies (element-wise NumPy, which releases the GIL,
-        and the cost of an empty cache) are evaluated on one thread per core; the inverses, in
-        LAPACK, one after another, so that the tables do not depend on the number of cores."""
-        vlm, dlm = _panelaero()
+        Symmetric motion: the left half's normalwash and pressure are the right half's mirrored, so
+        the right half's pressure solves (A_RR + A_RL P) cp_R = -w_R (:meth:`symmetric`), and only
+        the right half's rows of the influence matrix are needed. The steady part is PanelAero's
+        VLM (:func:`planar_steady`); the oscillatory increment is its doublet-lattice kernel on
+        those rows (:func:`planar_increment`), both evaluated once per distinct relative geometry
+        of a receiving point and a sending panel (:class:`PairGeometry`). The frequencies run on
+        one thread per core (element-wise NumPy and LAPACK release the GIL); each frequency's table
+        is the same computation whatever the thread, so the tables do not depend on the number
+        of cores."""
+        _, dlm = _panelaero()
         d1, d2, t = self.splines
         load = t.T * self.right("A")[None, :]
-        with np.errstate(all="ignore"):  # PanelAero's kernel divides by zero where it then masks
-            steady, _ = vlm.calc_Ajj(_copy(self.aerogrid), mach)
-        unsteady = _kernels(dlm, self.aerogrid, mach, [k for k in frequencies if k != 0.0])
-        out = np.empty((len(frequencies), 2 * self.nodes, 2 * self.nodes), dtype=complex)
-        for i, k in enumerate(frequencies):
-            ajj = steady if k == 0.0 else steady + unsteady.pop(0)
-            out[i] = load @ self.symmetric(-np.linalg.inv(ajj)) @ (d1 + 1j * k * d2)
-        return out
+        pairs = PairGeometry.of(self)
+        steady = self.symmetric(planar_steady(pairs, mach)[pairs.index], rows=True)
+
+        def table(k: float) -> np.ndarray:
+            ajj = steady
+            if k != 0.0:
+                with np.errstate(all="ignore"):  # per thread: PanelAero's kernel divides by zero where it then masks
+                    values = np.concatenate([planar_increment(dlm, part, mach, k) for part in pairs.chunks(PAIR_CHUNK)])
+                ajj = steady + self.symmetric(values[pairs.index], rows=True)
+            return -load @ np.linalg.solve(ajj, d1 + 1j * k * d2)
+
+        workers = min(len(frequencies), os.cpu_count() or 1)
+        if workers <= 1:
+            return np.array([table(k) for k in frequencies])
+        with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dpflutter-lattice") as pool:
+            return np.array(list(pool.map(table, frequencies)))
 
 
-def _kernels(dlm, grid: dict, mach: float, frequencies: list[float]) -> list[np.ndarray]:
-    """PanelAero's unsteady increments of the AIC matrix at each of ``frequencies`` (1/m), in order."""
-    def one(k: float) -> np.ndarray:
-        with np.errstate(all="ignore"):  # per thread: NumPy's error state is thread-local
-            return dlm.calc_Ajj(_copy(grid), mach, k, method=KERNEL_METHOD)
+@dataclass(frozen=True)
+class PairGeometry:
+    """The distinct relative geometries of (right-half receiving point, sending panel) pairs of a
+    planar lattice, and where each pair's entry comes from.
 
-    workers = min(len(frequencies), os.cpu_count() or 1)
-    if workers <= 1:
-        return [one(k) for k in frequencies]
-    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dpflutter-lattice") as pool:
-        return list(pool.map(one, frequencies))
+    In a planar lattice (z = 0) an influence coefficient depends only on the receiving point's
+    position (x, y, m) relative to the sending panel's point (its doublet line's middle, PanelAero's
+    ``offset_l``) and on the sending panel's own dimensions: chord, the doublet line's half-width
+    e and sweep tan(Lambda), and its ends P1, P3 relative to that point (the vortex lattice's bound
+    vortex). Pairs whose values agree to QUANTUM of the smallest half-width share one evaluation:
+    on a rectangular wing of equal panels the distinct pairs are a few per cent of all of them.
+    Fields: (distinct,) values of a representative pair each; index: (right panels, all panels)
+    the distinct pair of every entry.
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    e: np.ndarray
+    chord: np.ndarray
+    tan_sweep: np.ndarray
+    ends: np.ndarray  # (distinct, 4): P1 and P3 relative to the sending point, (x1, y1, x3, y3), m
+    index: np.ndarray
+
+    def chunks(self, size: int):
+        """The distinct pairs in parts of at most ``size`` (``index`` left out)."""
+        for start in range(0, self.x.size, size):
+            part = slice(start, start + size)
+            yield PairGeometry(self.x[part], self.y[part], self.e[part], self.chord[part], self.tan_sweep[part],
+                               self.ends[part], self.index[:0])
+
+    @classmethod
+    def of(cls, lattice: WingLattice) -> "PairGeometry":
+        grid = lattice.aerogrid
+        p1, p3, sending = grid["offset_P1"], grid["offset_P3"], grid["offset_l"]
+        receiving = lattice.right("offset_j")
+        if any(np.any(points[:, 2] != 0.0) for points in (p1, p3, sending, receiving)):
+            raise ValueError("the doublet lattice's pair geometry assumes a planar lattice (z = 0)")
+        e = 0.5 * np.abs(p3[:, 1] - p1[:, 1])
+        tan_sweep = (p3[:, 0] - p1[:, 0]) / (2.0 * e)
+        ends = np.concatenate([p1[:, :2] - sending[:, :2], p3[:, :2] - sending[:, :2]], axis=1)
+        quantum = QUANTUM * e.min()
+        kind = _levels(np.column_stack([grid["l"], ends]), quantum)  # e and the sweep follow from the ends
+        cx, nx = _differences(receiving[:, 0], sending[:, 0], quantum)
+        cy, ny = _differences(receiving[:, 1], sending[:, 1], quantum)
+        code = (cx * ny + cy) * (kind.max() + 1) + kind[None, :]
+        _, first, index = np.unique(code.ravel(), return_index=True, return_inverse=True)
+        r, s = np.unravel_index(first, code.shape)
+        return cls(receiving[r, 0] - sending[s, 0], receiving[r, 1] - sending[s, 1], e[s], grid["l"][s],
+                   tan_sweep[s], ends[s], index.reshape(code.shape))
 
 
-def _copy(grid: dict) -> dict:
-    """A copy of a PanelAero grid (its VLM scales the x coordinates in place)."""
-    return {name: value.copy() if isinstance(value, np.ndarray) else value for name, value in grid.items()}
+def _levels(values: np.ndarray, quantum: float) -> np.ndarray:
+    """One integer (rows,) for each distinct row of ``values`` (rows, columns) rounded to ``quantum``."""
+    _, code = np.unique(np.round(values / quantum), axis=0, return_inverse=True)
+    return code.ravel()
+
+
+def _differences(a: np.ndarray, b: np.ndarray, quantum: float) -> tuple[np.ndarray, int]:
+    """A code (len(a), len(b)) of a_i - b_j rounded to ``quantum`` (equal codes: equal differences
+    of the rounded values), and the number of codes: from the distinct values of a and of b, so
+    that only their (small) table of differences is sorted."""
+    ua, ia = np.unique(np.round(a / quantum), return_inverse=True)
+    ub, ib = np.unique(np.round(b / quantum), return_inverse=True)
+    levels, table = np.unique(ua[:, None] - ub[None, :], return_inverse=True)
+    return table.reshape(ua.size, ub.size)[ia.ravel()[:, None], ib.ravel()[None, :]], levels.size
+
+
+#: Distinct pairs evaluated at once by a thread (the kernel holds about 17 complex arrays of
+#: them: 2^17 pairs, about 36 MB).
+PAIR_CHUNK = 2**17
+#: Pairs whose relative coordinates and panel dimensions agree to this share of the smallest panel
+#: half-width are one pair (:class:`PairGeometry`): their entries then differ by about this share
+#: (the kernel varies on the scale of a panel), far below the lattice's discretisation error.
+QUANTUM = 1e-10
+
+
+def planar_steady(pairs: PairGeometry, mach: float) -> np.ndarray:
+    """The vortex lattice's normalwash factors of the distinct ``pairs`` (the entries of
+    PanelAero's ``VLM.calc_Ajj``): a horseshoe vortex, its bound vortex P1-P3 and the two
+    trailing legs to +infinity in x, in coordinates whose x is divided by beta = sqrt(1 - M^2)
+    (Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed., sec. 10.4.5-10.4.7; Hedman 1965), at
+    z = 0, times half the panel's chord. Copied in part from PanelAero (DLR, BSD-3-Clause,
+    Copyright (c) 2022, Deutsches Zentrum fuer Luft- und Raumfahrt e.V.); checked against
+    ``VLM.calc_Ajj`` entry by entry (tests/aero/test_doublet_lattice.py)."""
+    beta = np.sqrt(1.0 - mach**2)
+    x1, y1, x3, y3 = pairs.ends.T
+    r1x, r1y = (pairs.x - x1) / beta, pairs.y - y1
+    r2x, r2y = (pairs.x - x3) / beta, pairs.y - y3
+    r0x, r0y = (x3 - x1) / beta, y3 - y1
+    cross = r1x * r2y - r1y * r2x  # (r1 x r2)_z, the only component at z = 0
+    r1, r2 = np.hypot(r1x, r1y), np.hypot(r2x, r2y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bound = cross / (4.0 * np.pi * cross**2) * ((r0x * r1x + r0y * r1y) / r1 - (r0x * r2x + r0y * r2y) / r2)
+        inner = -np.sign(r1y) / (4.0 * np.pi * np.abs(r1y)) * (1.0 + r1x / r1)
+        outer = np.sign(r2y) / (4.0 * np.pi * np.abs(r2y)) * (1.0 + r2x / r2)
+    bound[(r1 < VORTEX_CORE) | (r2 < VORTEX_CORE) | (np.abs(cross) < VORTEX_CORE)] = 0.0
+    inner[(r1 < VORTEX_CORE) | (np.abs(r1y) < VORTEX_CORE)] = 0.0
+    outer[(r2 < VORTEX_CORE) | (np.abs(r2y) < VORTEX_CORE)] = 0.0
+    return (bound + inner + outer) * 0.5 * pairs.chord
+
+
+#: PanelAero's cut-off (m, m^2 for the cross product): a receiving point this close to a vortex
+#: segment, or on its line, gets nothing from it (there the Biot-Savart law is singular).
+VORTEX_CORE = 10e-6
+
+
+def planar_increment(dlm, pairs: PairGeometry, mach: float, k: float) -> np.ndarray:
+    """The oscillatory increment of the normalwash factors D1rs of the distinct ``pairs`` at
+    PanelAero frequency k (1/m): PanelAero's ``DLM.calc_Ajj`` with ``method='quartic'`` (Rodden,
+    Taylor & McIntosh 1998, eqs. 15-22), its expressions at zbar = 0, where the non-planar part
+    D2rs vanishes; the kernel itself is PanelAero's ``kernelfunction`` (Desmarais' approximation
+    of the integrals). Checked against ``calc_Ajj`` entry by entry (tests/aero/test_doublet_lattice.py).
+    Copied in part from PanelAero (DLR, BSD-3-Clause, Copyright (c) 2022, Deutsches Zentrum fuer
+    Luft- und Raumfahrt e.V.)."""
+    y, e, tan_sweep = pairs.y, pairs.e, pairs.tan_sweep
+    zero = np.zeros_like(y)
+    kernels = {}
+    for share in (-1.0, -0.5, 0.0, 0.5, 1.0):  # along the doublet line: -e, -e/2, 0, e/2, e
+        kernels[share] = dlm.kernelfunction(pairs.x, y, zero, zero, tan_sweep, share * e, k, mach, method="Desmarais")[0]
+    pm, pmh, ps, pph, pp = (kernels[s] for s in (-1.0, -0.5, 0.0, 0.5, 1.0))
+    e2, e3, e4, y2 = e**2, e**3, e**4, y**2
+    a1 = -1.0 / (6.0 * e2) * (pm - 16.0 * pmh + 30.0 * ps - 16.0 * pph + pp)
+    b1 = +1.0 / (6.0 * e) * (pm - 8.0 * pmh + 8.0 * pph - pp)
+    c1 = ps
+    d1 = -2.0 / (3.0 * e3) * (pm - 2.0 * pmh + 2.0 * pph - pp)
+    e1 = +2.0 / (3.0 * e4) * (pm - 4.0 * pmh + 6.0 * ps - 4.0 * pph + pp)
+    gap = y2 - e2
+    quartic = np.where(gap != 0.0, 1.0, 0.0) * 2.0 * e / gap  # Rodden 1998, eq. 22 at z = 0
+    log = np.log((y - e) ** 2 / (y + e) ** 2)
+    return pairs.chord / (np.pi * 8.0) * (
+        (y2 * a1 + y * b1 + c1 + y * y2 * d1 + y2 * y2 * e1) * quartic
+        + (0.5 * b1 + y * a1 + 1.5 * y2 * d1 + 2.0 * y * y2 * e1) * log
+        + 2.0 * e * (a1 + 2.0 * y * d1 + (3.0 * y2 + e2 / 3.0) * e1)
+    )

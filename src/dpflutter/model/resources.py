@@ -21,7 +21,7 @@ Measured (``benchmarks/memory_peaks.py``: peak resident set of one ``analyze`` l
 before it) against this estimate: table in docs/reliability.md; within 1.5 x on every case, from
 the example (5 elements, 146 speeds) to 100,000 speeds. ``tests/reliability/test_memory_estimate.py``
 checks the formula against the recorded peaks. With the doublet lattice, the estimate is at least
-what PanelAero's kernel holds while the tables are computed (:func:`lattice_memory`).
+what the doublet lattice holds while its tables are computed (:func:`lattice_memory`).
 
 A model is refused when the estimate exceeds :data:`MEMORY_FRACTION` of the memory available
 now (``MemAvailable``, or a lower cgroup limit). Half leaves room for the rest of the process,
@@ -33,6 +33,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from dpflutter.aero.doublet_lattice import PAIR_CHUNK
 from dpflutter.aero.lattice_tables import LAGS
 
 #: Share of the available memory one analysis may plan to use.
@@ -54,19 +55,25 @@ def state_size(model, modes: int | None = None) -> int:
     return 2 * (structural_dofs(model) if modes is None else modes) + lags * model.wing.elements
 
 
-#: Complex (N, N) arrays PanelAero's doublet-lattice kernel holds at its peak for N panels
-#: (measured with tracemalloc: 29-31 for 64-192 panels).
-LATTICE_ARRAYS = 32
+#: Bytes the doublet lattice's tables hold per entry of the right half's rows of the influence
+#: matrix (n x 2n for n panels a half: the pairs' codes, the steady and one frequency's matrix per
+#: thread; measured with tracemalloc: 66-67 for 1,344-2,100 panels a half).
+LATTICE_BYTES_PER_ENTRY = 72
+#: Complex arrays of PAIR_CHUNK distinct pairs that a thread's kernel evaluation holds (measured:
+#: about 17; the tapered P2006T's 264 panels a half, every pair distinct, peak at 84 MB).
+KERNEL_ARRAYS = 20
 
 
 def lattice_memory(model) -> float:
-    """Bytes of the doublet lattice's kernel while its tables are computed (0 for strip theory):
-    LATTICE_ARRAYS complex arrays of the panels (both halves) squared."""
+    """Bytes of the doublet lattice's tables while they are computed (0 for strip theory):
+    LATTICE_BYTES_PER_ENTRY per entry of the right half's rows, and each core's thread's part of
+    the kernel, as if every pair were distinct (on a rectangular wing few are) (:func:`dpflutter.aero.doublet_lattice.WingLattice.generalised_forces`)."""
     wing = model.wing
     if wing.aerodynamic_model != "doublet-lattice":
         return 0.0
-    panels = 2 * (2 * wing.elements + 1) * wing.lattice.spanwise * wing.lattice.chordwise
-    return LATTICE_ARRAYS * 16.0 * panels**2
+    entries = 2.0 * ((2 * wing.elements + 1) * wing.lattice.spanwise * wing.lattice.chordwise) ** 2
+    pairs = min(entries, PAIR_CHUNK)  # every pair distinct at most (a tapered wing's)
+    return LATTICE_BYTES_PER_ENTRY * entries + (os.cpu_count() or 1) * pairs * KERNEL_ARRAYS * 16.0
 
 
 def basis_modes(model) -> int:
