@@ -3,11 +3,14 @@
 The aerodynamic influence coefficients are PanelAero's (DLR, BSD-3; Voss, its ``DLM`` and
 ``VLM`` modules): the vortex lattice for the steady part and Rodden's doublet-lattice kernel
 for the oscillatory increment, so that at k = 0 the lattice is exactly PanelAero's VLM. The
-kernel's spanwise variation along each doublet line is approximated by a quartic (KERNEL_METHOD;
-Rodden, Taylor & McIntosh, J. Aircraft 35(5), 1998, MSC Nastran's QUARTICDLM), not the parabola
-of Rodden, Giesing & Kalman (1971), whose error grows with the boxes' span-to-chord ratio: on the
-slender HALE wing one panel a volume (ratio 6) gives a flutter speed 10 % low with the parabola,
-2 % with the quartic (docs/validation.md, lattice convergence). Time dependence exp(i omega t); PanelAero's
+kernel's spanwise variation along each doublet line is approximated by a quartic (Rodden, Taylor
+& McIntosh, J. Aircraft 35(5), 1998, MSC Nastran's QUARTICDLM), not the parabola of Rodden,
+Giesing & Kalman (1971), whose error grows with the boxes' span-to-chord ratio: on the slender
+HALE wing one panel a volume (ratio 6) gives a flutter speed 10 % low with the parabola, 2 % with
+the quartic (docs/validation.md, lattice convergence). Only the right half's rows are formed, and
+each distinct relative geometry of a receiving point and a sending panel is evaluated once
+(:class:`PairGeometry`, :func:`planar_steady`, :func:`planar_increment`: PanelAero's expressions
+at z = 0, equal to its ``calc_Ajj`` entry by entry). Time dependence exp(i omega t); PanelAero's
 frequency is k = omega / U in 1/m, not the reduced frequency omega b / U.
 
 Lattice: the planform of :func:`dpflutter.coupling.system.wing_planform` (x aft from the elastic
@@ -40,9 +43,8 @@ import numpy as np
 
 from dpflutter.aero.lifting_surface import Planform
 
-#: PanelAero's approximation of the doublet-lattice kernel along a doublet line (module docstring).
+#: The approximation of the kernel along a doublet line (module docstring; part of the tables' cache key).
 KERNEL_METHOD = "quartic"
-
 
 def _panelaero():
     """PanelAero's VLM and DLM modules. Importing DLM switches all of NumPy's floating-point
