@@ -37,37 +37,29 @@ WINGS = [  # (label, file, flight changes, case)
     ("P2006T, wing-only", ROOT / "examples/p2006t.yaml", {}, "wing-only"),
     ("P2006T, coupled", ROOT / "examples/p2006t.yaml", {}, "coupled"),
 ]
-LATTICES = [(1, 4), (1, 6), (2, 6), (2, 8), (3, 8), (3, 12)]  # (spanwise per volume, chordwise)
-
-
-def variant(path: Path, wing: dict | None = None, flight: dict | None = None) -> Model:
-    data = dpflutter.load_model(path).model_dump()
-    data["wing"].update({"aerodynamic_model": "doublet-lattice"} if wing is None else wing)
-    data["flight"].update(flight or {})
-    return Model.model_validate(data)
-
-
-def cell(model: Model, case: str) -> tuple[str, float | None]:
-    """The critical speed's text and the flutter speed (m/s, None without flutter)."""
-    r = dpflutter.analyze(model, case)
-    c, f = r.critical, r.flutter
-    if c is None:
-        return "none", None
-    text = f"{c.speed:.2f} {c.kind[0].upper()}"
-    if f is not None:
-        text += f" ({f.frequency_hz:.2f} Hz)" if f is c else f", F {f.speed:.2f} ({f.frequency_hz:.2f} Hz)"
-    return text, None if f is None else f.speed
+LATTICES = [(1, 4), (2, 8), (3, 8), (4, 16), (6, 24), (8, 32)]  # (spanwise per volume, chordwise); 3 x 8 the default
 
 
 def lattice_table() -> None:
-    print("| wing, case | " + " | ".join(f"{s} x {c}" for s, c in LATTICES) + " |")
-    print("| --- " * (len(LATTICES) + 1) + "|")
-    for label, path, flight, case in WINGS:
-        cells = [cell(variant(path, {"aerodynamic_model": "doublet-lattice", "lattice": {"spanwise": s, "chordwise": c}}, flight), case)
-                 for s, c in LATTICES]
-        finest = cells[-1][1]
-        out = [text + ("" if speed is None or finest is None else f" [{100 * (speed / finest - 1):+.2f} %]") for text, speed in cells]
-        print(f"| {label} | " + " | ".join(out) + " |")
+    """Critical speeds against the lattice, and the flutter speed extrapolated to zero panel size
+    from the two finest, m (1, 4) panels with m = 6 and 8, at first order in 1/m (the convergence
+    these wings show: the text in docs/validation.md): v = v8 + 3 (v8 - v6). Each cell's time is
+    the analysis with the tables computed (an empty cache, a temporary folder), or read from it
+    where an earlier row of the same planform computed them."""
+    print("| wing, case | " + " | ".join(f"{s} x {c}" for s, c in LATTICES) + " | extrapolated |")
+    print("| --- " * (len(LATTICES) + 2) + "|")
+    with tempfile.TemporaryDirectory() as folder, mock.patch.dict(os.environ, {"DPFLUTTER_CACHE_DIR": folder}):
+        for label, path, flight, case in WINGS:
+            cells = []
+            for s, c in LATTICES:
+                t0 = time.perf_counter()
+                text, speed = cell(variant(path, {"aerodynamic_model": "doublet-lattice", "lattice": {"spanwise": s, "chordwise": c}}, flight), case)
+                cells.append((text, speed, time.perf_counter() - t0))
+            fine, finer = cells[-2][1], cells[-1][1]
+            limit = None if fine is None or finer is None else finer + 3.0 * (finer - fine)
+            out = [f"{text}" + ("" if speed is None or limit is None else f" [{100 * (speed / limit - 1):+.2f} %]") + f" {t:.0f} s"
+                   for text, speed, t in cells]
+            print(f"| {label} | " + " | ".join(out) + f" | {'-' if limit is None else f'{limit:.2f} F'} |", flush=True)
 
 
 SAMPLINGS = [  # (label, reduced frequencies, lags)

@@ -42,3 +42,18 @@ def refuse_field(monkeypatch):
         return message
 
     return refuse
+
+
+@pytest.fixture(scope="session")
+def panelaero():
+    """PanelAero's VLM and DLM modules, the reference the doublet lattice's expressions are checked
+    against. Importing DLM switches all of NumPy's floating-point warnings off
+    (``np.seterr(all='ignore')``); the caller's settings are restored."""
+    import numpy as np
+
+    old = np.geterr()
+    try:
+        from panelaero import DLM, VLM
+    finally:
+        np.seterr(**old)
+    return VLM, DLM

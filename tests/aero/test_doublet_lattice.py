@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.special import hankel2
 
-from dpflutter.aero.doublet_lattice import PairGeometry, WingLattice, _panelaero, planar_increment, planar_steady
+from dpflutter.aero.doublet_lattice import PairGeometry, WingLattice, planar_increment, planar_kernel, planar_steady
 from dpflutter.aero.lifting_surface import Planform
 
 
@@ -28,13 +28,13 @@ def uniform_twist(wing: WingLattice) -> np.ndarray:
     return u
 
 
-def test_steady_lift_equals_panelaero_vlm_and_dlm_at_small_frequency():
+def test_steady_lift_equals_panelaero_vlm_and_dlm_at_small_frequency(panelaero):
     """Truth: PanelAero's VLM.calc_Qjj with its own xz-symmetry (mirror grid) and its DLM at
     k -> 0, on the right half. The lift of a uniform unit twist through the splines is sum(A cp):
     equal to rounding (1e-12) for the VLM; the DLM at k = 1e-7 1/m differs from it by O(k) (its
     oscillatory increment vanishes linearly), so 1e-6 holds with margin."""
     wing = lattice()
-    vlm, dlm = _panelaero()
+    vlm, dlm = panelaero
     q = wing.generalised_forces(0.0, np.array([0.0, 1e-7]))
     lift_steady, lift_small = ((q[i] @ uniform_twist(wing))[0::2].sum() for i in (0, 1))
     with np.errstate(all="ignore"):
@@ -63,16 +63,16 @@ def full_grid(wing: WingLattice) -> dict:
 
 @pytest.mark.parametrize("wing", [lattice(), rectangle()], ids=["tapered", "rectangular"])
 @pytest.mark.parametrize("mach", [0.0, 0.6])
-def test_right_half_rows_equal_panelaeros_influence_matrices(wing, mach):
+def test_right_half_rows_equal_panelaeros_influence_matrices(wing, mach, panelaero):
     """Truth: PanelAero's own VLM.calc_Ajj and DLM.calc_Ajj (quartic) on the grid of both halves.
     The right half's rows from the distinct pairs equal theirs to rounding: 1e-13 of the largest
     entry (measured 2e-15; on the tapered wing, where no pair repeats, exactly). The rectangular
     wing evaluates under 5 % of its pairs."""
-    vlm, dlm = _panelaero()
+    vlm, dlm = panelaero
     pairs, n = PairGeometry.of(wing), wing.size
     with np.errstate(all="ignore"):
         steady = vlm.calc_Ajj(full_grid(wing), mach)[0][n:]
-        rows = [(dlm.calc_Ajj(full_grid(wing), mach, k, method="quartic")[n:], planar_increment(dlm, pairs, mach, k))
+        rows = [(dlm.calc_Ajj(full_grid(wing), mach, k, method="quartic")[n:], planar_increment(pairs, mach, k))
                 for k in (0.5, 2.0)]
     assert np.abs(planar_steady(pairs, mach)[pairs.index] - steady).max() <= 1e-13 * np.abs(steady).max()
     for reference, distinct in rows:
@@ -81,11 +81,11 @@ def test_right_half_rows_equal_panelaeros_influence_matrices(wing, mach):
         assert pairs.x.size < 0.05 * pairs.index.size
 
 
-def test_symmetric_rows_solve_the_mirrored_full_lattice():
+def test_symmetric_rows_solve_the_mirrored_full_lattice(panelaero):
     """Truth: the inverse of the influence matrix of both halves (PanelAero), restricted to
     symmetric motion (Q_RR + Q_RL P): the generalised forces from the right half's rows alone
     agree to 1e-12 (measured 2e-16)."""
-    vlm, dlm = _panelaero()
+    vlm, dlm = panelaero
     wing, mach = lattice(), 0.3
     d1, d2, t = wing.splines
     load = t.T * wing.right("A")[None, :]
@@ -174,15 +174,23 @@ def test_a_slender_wing_inboard_is_theodorsen(slender, plunge, pitch):
     assert abs(moment - moment_2d) <= 0.07 * abs(moment_2d)
 
 
-def test_importing_panelaero_leaves_numpys_warnings_on():
-    """PanelAero's DLM module switches all NumPy floating-point warnings off when imported
-    (np.seterr(all='ignore')); dpflutter restores the caller's settings. In a fresh process."""
-    import subprocess
-    import sys
-
-    code = ("import numpy as np; from dpflutter.aero.doublet_lattice import _panelaero; "
-            "before = np.geterr(); _panelaero(); assert np.geterr() == before, np.geterr()")
-    subprocess.run([sys.executable, "-c", code], check=True)
+@pytest.mark.parametrize("mach", [0.0, 0.5])
+@pytest.mark.parametrize("k", [0.3, 3.0])
+def test_planar_kernel_is_panelaeros(panelaero, mach, k):
+    """Truth: PanelAero's DLM.kernelfunction (Desmarais' integrals) at zbar = 0 and no dihedral,
+    at the five points of every doublet line the quartic uses, on every pair of the tapered wing
+    (receiving points on the doublet lines' own lines included: r1 = 0): its P1 to 1e-13 of the
+    largest (measured 6e-16), its P2 zero."""
+    _, dlm = panelaero
+    pairs = PairGeometry.of(lattice(volumes=4, spanwise=3, chordwise=4))
+    zero = np.zeros_like(pairs.y)
+    for share in (-1.0, -0.5, 0.0, 0.5, 1.0):
+        with np.errstate(all="ignore"):
+            p1, p2 = dlm.kernelfunction(pairs.x, pairs.y, zero, zero, pairs.tan_sweep, share * pairs.e, k, mach, method="Desmarais")
+            mine = planar_kernel(pairs.x, pairs.y, pairs.tan_sweep, share * pairs.e, k, mach)
+        assert np.all(np.isfinite(mine)) and np.all(p2 == 0.0)
+        assert np.abs(mine - p1).max() <= 1e-13 * np.abs(p1).max()
+    assert np.any(pairs.y == 0.0)  # the r1 = 0 branch was exercised (the point at 0 of the own column)
 
 
 def test_tables_do_not_depend_on_the_number_of_cores(monkeypatch):

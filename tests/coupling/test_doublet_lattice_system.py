@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 import dpflutter
-from dpflutter.aero.doublet_lattice import _panelaero
 from dpflutter.aero.lattice_tables import lattice_fit, reference_semichord
 from dpflutter.coupling.system import air_density, build_system, wing_lattice, wing_structure
 from dpflutter.model.schema import Model
@@ -53,7 +52,7 @@ def test_state_space_transfer_is_the_rational_fit():
     assert system.n_lag == 3 * rows.size
 
 
-def test_steady_lift_of_the_system_is_panelaeros():
+def test_steady_lift_of_the_system_is_panelaeros(panelaero):
     """Truth: PanelAero's VLM with its own xz-symmetry on the right half-wing. A unit twist of every
     free node (the root volume is clamped) gives the system's static lift, the sum over the uz rows
     of -K_air(U) q / q_dyn: equal to sum(A cp) of the VLM over the panels that move, to 1e-9
@@ -66,7 +65,7 @@ def test_steady_lift_of_the_system_is_panelaeros():
     k_air = system.matrix("stiffness", speed) - system.matrix("stiffness", 0.0)
     lift = -(k_air @ q)[free_rows(model)[0::2]].sum() / (0.5 * rho * speed**2)
     lattice = wing_lattice(wing_structure(model.wing))
-    vlm, _ = _panelaero()
+    vlm, _ = panelaero
     grid = {name: value[lattice.size:].copy() for name, value in lattice.aerogrid.items() if name != "n"}
     grid["n"] = lattice.size
     with np.errstate(all="ignore"):

@@ -43,19 +43,9 @@ import numpy as np
 
 from dpflutter.aero.lifting_surface import Planform
 
-#: The approximation of the kernel along a doublet line (module docstring; part of the tables' cache key).
-KERNEL_METHOD = "quartic"
-
-def _panelaero():
-    """PanelAero's VLM and DLM modules. Importing DLM switches all of NumPy's floating-point
-    warnings off (``np.seterr(all='ignore')``); the caller's settings are restored here."""
-    old = np.geterr()
-    try:
-        from panelaero import DLM, VLM
-    finally:
-        np.seterr(**old)
-    return VLM, DLM
-
+#: The expressions the tables are computed with (part of their cache key: change it with them):
+#: PanelAero 2025.8's, quartic kernel along a doublet line, Desmarais' integrals, flat lattice.
+FORMULATION = "panelaero-2025.8-quartic-desmarais-planar"
 
 @dataclass(frozen=True)
 class WingLattice:
@@ -170,7 +160,6 @@ class WingLattice:
         one thread per core (element-wise NumPy and LAPACK release the GIL); each frequency's table
         is the same computation whatever the thread, so the tables do not depend on the number
         of cores."""
-        _, dlm = _panelaero()
         d1, d2, t = self.splines
         load = t.T * self.right("A")[None, :]
         pairs = PairGeometry.of(self)
@@ -179,8 +168,8 @@ class WingLattice:
         def table(k: float) -> np.ndarray:
             ajj = steady
             if k != 0.0:
-                with np.errstate(all="ignore"):  # per thread: PanelAero's kernel divides by zero where it then masks
-                    values = np.concatenate([planar_increment(dlm, part, mach, k) for part in pairs.chunks(PAIR_CHUNK)])
+                with np.errstate(all="ignore"):  # per thread: the kernel divides by zero where r1 = 0, then sets those entries
+                    values = np.concatenate([planar_increment(part, mach, k) for part in pairs.chunks(PAIR_CHUNK)])
                 ajj = steady + self.symmetric(values[pairs.index], rows=True)
             return -load @ np.linalg.solve(ajj, d1 + 1j * k * d2)
 
@@ -242,6 +231,58 @@ class PairGeometry:
                    tan_sweep[s], ends[s], index.reshape(code.shape))
 
 
+#: Desmarais' exponential approximation of u / sqrt(1 + u^2) (PanelAero's ``desmarais_approximation``):
+#: coefficients a_n and exponents c_n = 2^n b, n = 1..12.
+DESMARAIS_A = np.array([0.000319759140, -0.000055461471, 0.002726074362, 0.005749551566, 0.031455895072,
+                        0.106031126212, 0.406838011567, 0.798112357155, -0.417749229098, 0.077480713894,
+                        -0.012677284771, 0.001787032960])
+DESMARAIS_C = 2.0 ** np.arange(1, 13) * 0.009054814793
+
+
+def planar_kernel(x: np.ndarray, y: np.ndarray, tan_sweep: np.ndarray, ebar: np.ndarray, k: float, mach: float) -> np.ndarray:
+    """P1, the planar part of the doublet-lattice kernel less its steady value, at the point ebar
+    (m, along the doublet line from its middle) for receiving points (x, y) (m) relative to the
+    line's middle: PanelAero's ``DLM.kernelfunction`` at zbar = 0 and no dihedral (Rodden, Giesing
+    & Kalman 1971, eqs. 4-16 and 27b; the signs of Rodden 1968), with Desmarais' approximation of
+    the integral I1 (eq. A.1, and eq. A.5 for u1 < 0). The non-planar P2 vanishes at zbar = 0 and is
+    not formed. Copied in part from PanelAero (DLR, BSD-3-Clause); checked against
+    ``kernelfunction`` (tests/aero/test_doublet_lattice.py)."""
+    r1 = np.abs(y - ebar)
+    beta2 = 1.0 - mach**2
+    xbar = x - ebar * tan_sweep
+    big_r = np.sqrt(xbar**2 + beta2 * r1**2)
+    u1 = (mach * big_r - xbar) / (beta2 * r1)
+    k1 = k * r1
+    ejku = np.exp(-1j * k1 * u1)
+    i1 = np.zeros(u1.shape, dtype=complex)  # where u1 is undefined (r1 = 0) the value is set below
+    positive, negative = u1 >= 0.0, u1 < 0.0
+    i1[positive] = _desmarais_i1(u1[positive], k1[positive])
+    if negative.any():
+        at_zero = _desmarais_i1(np.zeros(negative.sum()), k1[negative])
+        mirrored = _desmarais_i1(-u1[negative], k1[negative])
+        i1[negative] = 2.0 * at_zero.real - mirrored.real + 1j * mirrored.imag
+    root = np.sqrt(1.0 + u1**2)
+    k_1 = -i1 - ejku * mach * r1 / big_r / root
+    k_10 = -1.0 - xbar / big_r
+    on_line = r1 == 0.0  # the receiving point on the line of the doublet point: the singularity resolved
+    k_1[on_line & (x >= 0.0)] = -2.0
+    k_1[on_line & (x < 0.0)] = 0.0
+    return -(k_1 * np.exp(-1j * k * xbar) - k_10)
+
+
+def _desmarais_i1(u1: np.ndarray, k1: np.ndarray) -> np.ndarray:
+    """I1(u1, k1) = (1 - u1 / sqrt(1 + u1^2) - i k1 I0) exp(-i k1 u1), I0 = sum_n a_n exp(-c_n u1)
+    (c_n - i k1) / (c_n^2 + k1^2), for u1 >= 0 (Rodden 1971, eqs. A.1-A.4; Desmarais' a_n, c_n)."""
+    real, imag = np.zeros(u1.shape), np.zeros(u1.shape)  # I0's parts, in real arithmetic
+    k2 = k1 * k1
+    for a, c in zip(DESMARAIS_A, DESMARAIS_C):
+        term = a * np.exp(-c * u1) / (c * c + k2)
+        real += term * c
+        imag -= term * k1
+    i0 = real + 1j * imag
+    return (1.0 - u1 / np.sqrt(1.0 + u1**2) - 1j * k1 * i0) * np.exp(-1j * k1 * u1)
+
+
 def _levels(values: np.ndarray, quantum: float) -> np.ndarray:
     """One integer (rows,) for each distinct row of ``values`` (rows, columns) rounded to ``quantum``."""
     _, code = np.unique(np.round(values / quantum), axis=0, return_inverse=True)
@@ -297,20 +338,17 @@ def planar_steady(pairs: PairGeometry, mach: float) -> np.ndarray:
 VORTEX_CORE = 10e-6
 
 
-def planar_increment(dlm, pairs: PairGeometry, mach: float, k: float) -> np.ndarray:
+def planar_increment(pairs: PairGeometry, mach: float, k: float) -> np.ndarray:
     """The oscillatory increment of the normalwash factors D1rs of the distinct ``pairs`` at
     PanelAero frequency k (1/m): PanelAero's ``DLM.calc_Ajj`` with ``method='quartic'`` (Rodden,
     Taylor & McIntosh 1998, eqs. 15-22), its expressions at zbar = 0, where the non-planar part
-    D2rs vanishes; the kernel itself is PanelAero's ``kernelfunction`` (Desmarais' approximation
-    of the integrals). Checked against ``calc_Ajj`` entry by entry (tests/aero/test_doublet_lattice.py).
-    Copied in part from PanelAero (DLR, BSD-3-Clause, Copyright (c) 2022, Deutsches Zentrum fuer
-    Luft- und Raumfahrt e.V.)."""
-    y, e, tan_sweep = pairs.y, pairs.e, pairs.tan_sweep
-    zero = np.zeros_like(y)
-    kernels = {}
-    for share in (-1.0, -0.5, 0.0, 0.5, 1.0):  # along the doublet line: -e, -e/2, 0, e/2, e
-        kernels[share] = dlm.kernelfunction(pairs.x, y, zero, zero, tan_sweep, share * e, k, mach, method="Desmarais")[0]
-    pm, pmh, ps, pph, pp = (kernels[s] for s in (-1.0, -0.5, 0.0, 0.5, 1.0))
+    D2rs vanishes, on the planar kernel :func:`planar_kernel` at five points of each doublet line.
+    Checked against ``calc_Ajj`` entry by entry (tests/aero/test_doublet_lattice.py). Copied in
+    part from PanelAero (DLR, BSD-3-Clause, Copyright (c) 2022, Deutsches Zentrum fuer Luft- und
+    Raumfahrt e.V.)."""
+    y, e = pairs.y, pairs.e
+    pm, pmh, ps, pph, pp = (planar_kernel(pairs.x, y, pairs.tan_sweep, share * e, k, mach)
+                            for share in (-1.0, -0.5, 0.0, 0.5, 1.0))  # along the doublet line: -e .. e
     e2, e3, e4, y2 = e**2, e**3, e**4, y**2
     a1 = -1.0 / (6.0 * e2) * (pm - 16.0 * pmh + 30.0 * ps - 16.0 * pph + pp)
     b1 = +1.0 / (6.0 * e) * (pm - 8.0 * pmh + 8.0 * pph - pp)

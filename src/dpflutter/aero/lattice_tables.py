@@ -4,17 +4,16 @@ The tables depend only on the planform, the lattice (its panels on the beam's fi
 the Mach number and the sampled frequencies: they are kept on disk (:mod:`dpflutter.io.cache`)
 and in memory, so that a study or an optimisation over structure, masses or propellers solves
 the lattice once. Frequencies are reduced, k = omega b / U with b the mean semi-chord S / (2 s)
-of the half-wing; PanelAero is called with omega / U = k / b (1/m).
+of the half-wing; the lattice is solved at omega / U = k / b (1/m), PanelAero's frequency.
 """
 
 from __future__ import annotations
 
 from functools import lru_cache
-from importlib.metadata import version
 
 import numpy as np
 
-from dpflutter.aero.doublet_lattice import KERNEL_METHOD, WingLattice
+from dpflutter.aero.doublet_lattice import FORMULATION, WingLattice
 from dpflutter.aero.lifting_surface import Planform
 from dpflutter.aero.rational import RationalFit, lag_poles, roger_fit
 from dpflutter.io.cache import cached
@@ -38,7 +37,7 @@ def lattice_tables(lattice: WingLattice, mach: float, frequencies: tuple[float, 
     """Q(i k) at the reduced ``frequencies``, (len, 2 nodes, 2 nodes) complex
     (:meth:`WingLattice.generalised_forces`); cached on disk and in memory. Not modified by the callers."""
     p = lattice.planform
-    key = (version("panelaero"), KERNEL_METHOD, p.stations, p.leading_edge, p.chord, lattice.bounds, tuple(lattice.edges.tolist()),
+    key = (FORMULATION, p.stations, p.leading_edge, p.chord, lattice.bounds, tuple(lattice.edges.tolist()),
            lattice.chordwise, float(mach), tuple(float(k) for k in frequencies))
     b = reference_semichord(p)
     table = cached("doublet-lattice", key, lambda: {"q": lattice.generalised_forces(mach, np.asarray(frequencies) / b)})["q"]
