@@ -40,6 +40,25 @@ WINGS = [  # (label, file, flight changes, case)
 LATTICES = [(1, 4), (2, 8), (3, 8), (4, 16), (6, 24), (8, 32)]  # (spanwise per volume, chordwise); 3 x 8 the default
 
 
+def variant(path: Path, wing: dict | None = None, flight: dict | None = None) -> Model:
+    data = dpflutter.load_model(path).model_dump()
+    data["wing"].update({"aerodynamic_model": "doublet-lattice"} if wing is None else wing)
+    data["flight"].update(flight or {})
+    return Model.model_validate(data)
+
+
+def cell(model: Model, case: str) -> tuple[str, float | None]:
+    """The critical speed's text and the flutter speed (m/s, None without flutter)."""
+    r = dpflutter.analyze(model, case)
+    c, f = r.critical, r.flutter
+    if c is None:
+        return "none", None
+    text = f"{c.speed:.2f} {c.kind[0].upper()}"
+    if f is not None:
+        text += f" ({f.frequency_hz:.2f} Hz)" if f is c else f", F {f.speed:.2f} ({f.frequency_hz:.2f} Hz)"
+    return text, None if f is None else f.speed
+
+
 def lattice_table() -> None:
     """Critical speeds against the lattice, and the flutter speed extrapolated to zero panel size
     from the two finest, m (1, 4) panels with m = 6 and 8, at first order in 1/m (the convergence
