@@ -70,3 +70,50 @@ def test_propellers_only_without_propellers_is_one_clear_line(command):
     assert result.stderr.splitlines() == [result.stderr.strip()] and result.stdout == ""
     assert "case 'propellers-only'" in result.stderr and "'propellers' list is empty" in result.stderr
     assert "Traceback" not in result.output
+
+
+def small_lattice_model(tmp_path, aerodynamic_model="doublet-lattice"):
+    """The example with 2 elements and the doublet lattice: a lattice study in seconds."""
+    import yaml
+
+    data = yaml.safe_load(open(EXAMPLE))
+    data["wing"].update(elements=2, aerodynamic_model=aerodynamic_model)
+    path = tmp_path / "small.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_lattice_convergence_reports_the_analysis_of_each_lattice(tmp_path):
+    """Truth: dpflutter.critical_speeds on the model with that lattice set in the file; a row per
+    lattice, in the order given, with its panels on the half-wing ((2 E + 1) S C)."""
+    import yaml
+
+    import dpflutter
+    from dpflutter.model.load import model_from_data
+
+    path = small_lattice_model(tmp_path)
+    result = run("convergence", str(path), "--lattice", "1x2", "--lattice", "2X4", "--case", "wing-only", "--json")
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.stdout)["lattices"]
+    assert [(r["spanwise"], r["chordwise"], r["panels_per_half"]) for r in rows] == [(1, 2, 10), (2, 4, 40)]
+    data = yaml.safe_load(path.read_text())
+    data["wing"]["lattice"] = {"spanwise": 2, "chordwise": 4}
+    expected = dpflutter.critical_speeds(model_from_data(data), "wing-only")
+    assert {k: rows[1][k] for k in expected} == expected
+    table = run("convergence", str(path), "--lattice", "1x2", "--lattice", "1x2", "--case", "wing-only")
+    lines = table.output.splitlines()
+    assert table.exit_code == 0 and sum("lattice" in line for line in lines) == 2  # heading once, two rows
+    assert [line.split()[:3] for line in lines[-2:]] == [["1", "x", "2"]] * 2
+
+
+@pytest.mark.parametrize("aerodynamic_model, lattice, message", [
+    ("strip", "3x8", "wing.aerodynamic_model: value 'strip': a lattice study needs 'doublet-lattice'"),
+    ("doublet-lattice", "3-8", "value '3-8': expected SPANWISExCHORDWISE"),
+    ("doublet-lattice", "0x8", "wing.lattice.spanwise = 0"),
+])
+def test_lattice_convergence_refuses_bad_input_before_any_work(tmp_path, aerodynamic_model, lattice, message):
+    path = small_lattice_model(tmp_path, aerodynamic_model)
+    result = CliRunner().invoke(cli, ["convergence", str(path), "--lattice", "2x4", "--lattice", lattice])
+    assert result.exit_code == 2
+    assert message in result.output
+    assert "Traceback" not in result.output and "critical speeds against" not in result.output
