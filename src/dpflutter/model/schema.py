@@ -373,9 +373,10 @@ class Lattice(Strict):
     spanwise: Whole = Field(
         3, ge=1, le=50,
         description="count; panels of equal width across each beam node's finite volume (the strip of strip theory). "
-        "Defaults 3 x 8: the flutter speed converges from below as the lattice is refined; the default is 0.2-0.7 % "
-        "below 8 x 32 on the P2006T and below the speed extrapolated to zero panel size by 0.9 % on the Goland wing and "
-        "2.1 % on a slender one (HALE, aspect ratio 32), on the safe side: on slender wings compare finer lattices "
+        "Defaults 3 x 8: on the bundled wings the flutter speed rises as the lattice is refined (on the tapered P2006T "
+        "not monotonically); the default is 0.0-0.4 % below 8 x 32 on the P2006T and below the speed extrapolated to "
+        "zero panel size by 0.9 % on the Goland wing and 2.1 % on a slender one (HALE, aspect ratio 32), on the safe "
+        "side: on slender wings compare finer lattices "
         "(6 x 24, 8 x 32) with dpflutter convergence --lattice (docs/validation.md).",
     )
     chordwise: Whole = Field(8, ge=1, le=50, description="count; panels of equal chord fraction from leading to trailing edge.")
