@@ -48,7 +48,7 @@ import numpy as np
 
 import dpflutter
 from dpflutter.analysis import Problem, critical_speeds, solve
-from dpflutter.analysis.basis import MARGIN_MODES
+from dpflutter.model.resources import MARGIN_MODES
 from dpflutter.analysis.grid import sweep_speeds, tracking_grid
 from dpflutter.coupling.system import build_system, clear_caches
 from dpflutter.solve.search import coarse_grid

@@ -12,7 +12,7 @@ the state matrices in batches of ``chunk`` speeds (``np.linalg.eig`` on a (chunk
 vectors and LAPACK's copy, 2 x 16). n_b is the size of the structural basis the analysis runs on:
 ``analysis.reduced_modes`` when it is a number, the full order (``schema.structural_dofs``: 12 per
 element less the rigid law components' constraints, 2 per propeller) for ``full``, and for ``auto`` the first basis
-of the choice, m + 4 modes (``analysis.basis.MARGIN_MODES``), capped at full order (a model that
+of the choice, m + 4 modes (:data:`MARGIN_MODES`), capped at full order (a model that
 needs a larger basis takes more: the refusal at half the memory leaves room for a state about 1.4 times the first basis's).
 m = ``analysis.tracked_modes``; s = speed_points + 101 + 1 bounds the tracking grid (the requested
 speeds, at most ``MIN_TRACKING`` = 101 uniform speeds filling below and between them, and 0 m/s).
@@ -39,7 +39,7 @@ from dpflutter.aero.lattice_tables import LAGS
 #: Share of the available memory one analysis may plan to use.
 MEMORY_FRACTION = 0.5
 GIB = 1024.0**3
-#: Extra modes of the first ``auto`` basis beyond the tracked ones (analysis.basis.MARGIN_MODES).
+#: Extra modes of the first ``auto`` basis beyond the tracked ones (its choice: analysis.basis).
 MARGIN_MODES = 4
 #: Most uniform speeds the tracking grid adds to the requested ones (analysis.grid.MIN_TRACKING).
 MIN_TRACKING = 101
