@@ -34,7 +34,7 @@ import os
 from pathlib import Path
 
 from dpflutter.aero.doublet_lattice import PAIR_CHUNK
-from dpflutter.aero.lattice_tables import LAGS
+from dpflutter.aero.lattice_tables import LAGS, REDUCED_FREQUENCIES
 
 #: Share of the available memory one analysis may plan to use.
 MEMORY_FRACTION = 0.5
@@ -67,13 +67,14 @@ KERNEL_ARRAYS = 20
 def lattice_memory(model) -> float:
     """Bytes of the doublet lattice's tables while they are computed (0 for strip theory):
     LATTICE_BYTES_PER_ENTRY per entry of the right half's rows, and each core's thread's part of
-    the kernel, as if every pair were distinct (on a rectangular wing few are) (:func:`dpflutter.aero.doublet_lattice.WingLattice.generalised_forces`)."""
+    the kernel (one thread a frequency, at most one a core), as if every pair were distinct (on a rectangular wing few are) (:func:`dpflutter.aero.doublet_lattice.WingLattice.generalised_forces`)."""
     wing = model.wing
     if wing.aerodynamic_model != "doublet-lattice":
         return 0.0
     entries = 2.0 * ((2 * wing.elements + 1) * wing.lattice.spanwise * wing.lattice.chordwise) ** 2
     pairs = min(entries, PAIR_CHUNK)  # every pair distinct at most (a tapered wing's)
-    return LATTICE_BYTES_PER_ENTRY * entries + (os.cpu_count() or 1) * pairs * KERNEL_ARRAYS * 16.0
+    threads = min(len(REDUCED_FREQUENCIES), os.cpu_count() or 1)  # one a frequency, at most one a core
+    return LATTICE_BYTES_PER_ENTRY * entries + threads * pairs * KERNEL_ARRAYS * 16.0
 
 
 def basis_modes(model) -> int:
