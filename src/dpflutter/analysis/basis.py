@@ -28,10 +28,11 @@ from dpflutter.solve.tracking import eigenvalues
 from dpflutter.model.resources import MARGIN_MODES
 from dpflutter.model.schema import Model
 
-#: MARGIN_MODES (model.resources, whose memory estimate counts it): the first basis has this many
-#: modes more than analysis.tracked_modes, counted from the end of the cluster the last tracked mode
-#: belongs to (so that no tracked mode is the basis's last: 16 identical propellers put 30 modes
-#: within 1 % of 7 Hz, and the first basis is 36 modes, not 32).
+# MARGIN_MODES (model.resources, whose memory estimate counts it): the first basis has this many
+# modes more than analysis.tracked_modes, counted from the end of the cluster the last tracked mode
+# belongs to (so that no tracked mode is the basis's last: 16 identical propellers put 30 modes
+# within 1 % of 7 Hz, and the first basis is 36 modes, not 32).
+
 #: Each further size has this many times the modes of the last (rounded up). Every size tried is
 #: checked against the full order, so the factor only trades the searches of sizes that fail (their
 #: cost summed over the sizes is about 1 / (1 - GROWTH^-3) times the last one's) against the
