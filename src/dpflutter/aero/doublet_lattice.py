@@ -197,18 +197,25 @@ class PairGeometry:
 
     x: np.ndarray
     y: np.ndarray
-    e: np.ndarray
     chord: np.ndarray
-    tan_sweep: np.ndarray
     ends: np.ndarray  # (distinct, 4): P1 and P3 relative to the sending point, (x1, y1, x3, y3), m
     index: np.ndarray
+
+    @property
+    def e(self) -> np.ndarray:
+        """The doublet line's half-width, m."""
+        return 0.5 * np.abs(self.ends[:, 3] - self.ends[:, 1])
+
+    @property
+    def tan_sweep(self) -> np.ndarray:
+        """tan(Lambda) of the doublet line."""
+        return (self.ends[:, 2] - self.ends[:, 0]) / (2.0 * self.e)
 
     def chunks(self, size: int):
         """The distinct pairs in parts of at most ``size`` (``index`` left out)."""
         for start in range(0, self.x.size, size):
             part = slice(start, start + size)
-            yield PairGeometry(self.x[part], self.y[part], self.e[part], self.chord[part], self.tan_sweep[part],
-                               self.ends[part], self.index[:0])
+            yield PairGeometry(self.x[part], self.y[part], self.chord[part], self.ends[part], self.index[:0])
 
     @classmethod
     def of(cls, lattice: WingLattice) -> "PairGeometry":
@@ -217,18 +224,16 @@ class PairGeometry:
         receiving = lattice.right("offset_j")
         if any(np.any(points[:, 2] != 0.0) for points in (p1, p3, sending, receiving)):
             raise ValueError("the doublet lattice's pair geometry assumes a planar lattice (z = 0)")
-        e = 0.5 * np.abs(p3[:, 1] - p1[:, 1])
-        tan_sweep = (p3[:, 0] - p1[:, 0]) / (2.0 * e)
         ends = np.concatenate([p1[:, :2] - sending[:, :2], p3[:, :2] - sending[:, :2]], axis=1)
-        quantum = QUANTUM * e.min()
+        quantum = QUANTUM * 0.5 * np.abs(p3[:, 1] - p1[:, 1]).min()
         kind = _levels(np.column_stack([grid["l"], ends]), quantum)  # e and the sweep follow from the ends
-        cx, nx = _differences(receiving[:, 0], sending[:, 0], quantum)
-        cy, ny = _differences(receiving[:, 1], sending[:, 1], quantum)
-        code = (cx * ny + cy) * (kind.max() + 1) + kind[None, :]
+        cx = _differences(receiving[:, 0], sending[:, 0], quantum)
+        cy = _differences(receiving[:, 1], sending[:, 1], quantum)
+        code = (cx * (cy.max() + 1) + cy) * (kind.max() + 1) + kind[None, :]
         _, first, index = np.unique(code.ravel(), return_index=True, return_inverse=True)
         r, s = np.unravel_index(first, code.shape)
-        return cls(receiving[r, 0] - sending[s, 0], receiving[r, 1] - sending[s, 1], e[s], grid["l"][s],
-                   tan_sweep[s], ends[s], index.reshape(code.shape))
+        return cls(receiving[r, 0] - sending[s, 0], receiving[r, 1] - sending[s, 1], grid["l"][s], ends[s],
+                   index.reshape(code.shape))
 
 
 #: Desmarais' exponential approximation of u / sqrt(1 + u^2) (PanelAero's ``desmarais_approximation``):
@@ -256,10 +261,11 @@ def planar_kernel(x: np.ndarray, y: np.ndarray, tan_sweep: np.ndarray, ebar: np.
     ejku = np.exp(-1j * k1 * u1)
     i1 = np.zeros(u1.shape, dtype=complex)  # where u1 is undefined (r1 = 0) the value is set below
     positive, negative = u1 >= 0.0, u1 < 0.0
-    i1[positive] = _desmarais_i1(u1[positive], k1[positive])
+    i1[positive] = _desmarais_i1(u1[positive], k1[positive], ejku[positive])
     if negative.any():
-        at_zero = _desmarais_i1(np.zeros(negative.sum()), k1[negative])
-        mirrored = _desmarais_i1(-u1[negative], k1[negative])
+        u, k1n = u1[negative], k1[negative]
+        at_zero = _desmarais_i1(np.zeros(u.size), k1n, np.ones(u.size))
+        mirrored = _desmarais_i1(-u, k1n, np.conj(ejku[negative]))  # exp(-i k1 (-u1)), k1 and u1 real
         i1[negative] = 2.0 * at_zero.real - mirrored.real + 1j * mirrored.imag
     root = np.sqrt(1.0 + u1**2)
     k_1 = -i1 - ejku * mach * r1 / big_r / root
@@ -270,9 +276,10 @@ def planar_kernel(x: np.ndarray, y: np.ndarray, tan_sweep: np.ndarray, ebar: np.
     return -(k_1 * np.exp(-1j * k * xbar) - k_10)
 
 
-def _desmarais_i1(u1: np.ndarray, k1: np.ndarray) -> np.ndarray:
+def _desmarais_i1(u1: np.ndarray, k1: np.ndarray, phase: np.ndarray) -> np.ndarray:
     """I1(u1, k1) = (1 - u1 / sqrt(1 + u1^2) - i k1 I0) exp(-i k1 u1), I0 = sum_n a_n exp(-c_n u1)
-    (c_n - i k1) / (c_n^2 + k1^2), for u1 >= 0 (Rodden 1971, eqs. A.1-A.4; Desmarais' a_n, c_n)."""
+    (c_n - i k1) / (c_n^2 + k1^2), for u1 >= 0 (Rodden 1971, eqs. A.1-A.4; Desmarais' a_n, c_n);
+    phase: exp(-i k1 u1), which the kernel has already formed."""
     real, imag = np.zeros(u1.shape), np.zeros(u1.shape)  # I0's parts, in real arithmetic
     k2 = k1 * k1
     for a, c in zip(DESMARAIS_A, DESMARAIS_C):
@@ -280,7 +287,7 @@ def _desmarais_i1(u1: np.ndarray, k1: np.ndarray) -> np.ndarray:
         real += term * c
         imag -= term * k1
     i0 = real + 1j * imag
-    return (1.0 - u1 / np.sqrt(1.0 + u1**2) - 1j * k1 * i0) * np.exp(-1j * k1 * u1)
+    return (1.0 - u1 / np.sqrt(1.0 + u1**2) - 1j * k1 * i0) * phase
 
 
 def _levels(values: np.ndarray, quantum: float) -> np.ndarray:
@@ -289,14 +296,14 @@ def _levels(values: np.ndarray, quantum: float) -> np.ndarray:
     return code.ravel()
 
 
-def _differences(a: np.ndarray, b: np.ndarray, quantum: float) -> tuple[np.ndarray, int]:
-    """A code (len(a), len(b)) of a_i - b_j rounded to ``quantum`` (equal codes: equal differences
-    of the rounded values), and the number of codes: from the distinct values of a and of b, so
-    that only their (small) table of differences is sorted."""
+def _differences(a: np.ndarray, b: np.ndarray, quantum: float) -> np.ndarray:
+    """A code 0, 1, ... (len(a), len(b)) of a_i - b_j rounded to ``quantum`` (equal codes: equal
+    differences of the rounded values): from the distinct values of a and of b, so that only
+    their (small) table of differences is sorted."""
     ua, ia = np.unique(np.round(a / quantum), return_inverse=True)
     ub, ib = np.unique(np.round(b / quantum), return_inverse=True)
-    levels, table = np.unique(ua[:, None] - ub[None, :], return_inverse=True)
-    return table.reshape(ua.size, ub.size)[ia.ravel()[:, None], ib.ravel()[None, :]], levels.size
+    _, table = np.unique(ua[:, None] - ub[None, :], return_inverse=True)
+    return table.reshape(ua.size, ub.size)[ia.ravel()[:, None], ib.ravel()[None, :]]
 
 
 #: Distinct pairs evaluated at once by a thread (the kernel holds about 17 complex arrays of
@@ -325,8 +332,8 @@ def planar_steady(pairs: PairGeometry, mach: float) -> np.ndarray:
     r1, r2 = np.hypot(r1x, r1y), np.hypot(r2x, r2y)
     with np.errstate(divide="ignore", invalid="ignore"):
         bound = cross / (4.0 * np.pi * cross**2) * ((r0x * r1x + r0y * r1y) / r1 - (r0x * r2x + r0y * r2y) / r2)
-        inner = -np.sign(r1y) / (4.0 * np.pi * np.abs(r1y)) * (1.0 + r1x / r1)
-        outer = np.sign(r2y) / (4.0 * np.pi * np.abs(r2y)) * (1.0 + r2x / r2)
+        inner = -(1.0 + r1x / r1) / (4.0 * np.pi * r1y)
+        outer = (1.0 + r2x / r2) / (4.0 * np.pi * r2y)
     bound[(r1 < VORTEX_CORE) | (r2 < VORTEX_CORE) | (np.abs(cross) < VORTEX_CORE)] = 0.0
     inner[(r1 < VORTEX_CORE) | (np.abs(r1y) < VORTEX_CORE)] = 0.0
     outer[(r2 < VORTEX_CORE) | (np.abs(r2y) < VORTEX_CORE)] = 0.0
@@ -346,8 +353,8 @@ def planar_increment(pairs: PairGeometry, mach: float, k: float) -> np.ndarray:
     Checked against ``calc_Ajj`` entry by entry (tests/aero/test_doublet_lattice.py). Copied in
     part from PanelAero (DLR, BSD-3-Clause, Copyright (c) 2022, Deutsches Zentrum fuer Luft- und
     Raumfahrt e.V.)."""
-    y, e = pairs.y, pairs.e
-    pm, pmh, ps, pph, pp = (planar_kernel(pairs.x, y, pairs.tan_sweep, share * e, k, mach)
+    y, e, tan_sweep = pairs.y, pairs.e, pairs.tan_sweep
+    pm, pmh, ps, pph, pp = (planar_kernel(pairs.x, y, tan_sweep, share * e, k, mach)
                             for share in (-1.0, -0.5, 0.0, 0.5, 1.0))  # along the doublet line: -e .. e
     e2, e3, e4, y2 = e**2, e**3, e**4, y**2
     a1 = -1.0 / (6.0 * e2) * (pm - 16.0 * pmh + 30.0 * ps - 16.0 * pph + pp)
