@@ -66,8 +66,9 @@ KERNEL_ARRAYS = 20
 
 def lattice_memory(model) -> float:
     """Bytes of the doublet lattice's tables while they are computed (0 for strip theory):
-    LATTICE_BYTES_PER_ENTRY per entry of the right half's rows, and each core's thread's part of
-    the kernel (one thread a frequency, at most one a core), as if every pair were distinct (on a rectangular wing few are) (:func:`dpflutter.aero.doublet_lattice.WingLattice.generalised_forces`)."""
+    LATTICE_BYTES_PER_ENTRY per entry of the right half's rows, and each thread's part of the
+    kernel (one thread a frequency, at most one a core) as if every pair were distinct (on a
+    rectangular wing few are; :meth:`dpflutter.aero.doublet_lattice.WingLattice.generalised_forces`)."""
     wing = model.wing
     if wing.aerodynamic_model != "doublet-lattice":
         return 0.0

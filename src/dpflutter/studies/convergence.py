@@ -75,13 +75,14 @@ def lattice_convergence(model: Model, lattices: list[tuple[int, int]], case: str
                         done: Callable[[tuple[int, int], int, dict], None] | None = None) -> LatticeConvergence:
     """The critical speeds of ``model`` (``wing.aerodynamic_model: doublet-lattice``) with each of
     ``lattices`` (spanwise, chordwise panels a finite volume), in the order given; done(lattice,
-    panels on the half-wing, critical speeds) after each. The flutter speed converges slowly with the lattice (docs/validation.md, lattice
+    panels on the half-wing, critical speeds) after each, every lattice checked before the first.
+    The flutter speed converges slowly with the lattice (docs/validation.md, lattice
     convergence): this is how a user compares the default with finer lattices on a wing."""
     if model.wing.aerodynamic_model != "doublet-lattice":
         raise StudyError(f"wing.aerodynamic_model: value {model.wing.aerodynamic_model!r}: "
                          "a lattice study needs 'doublet-lattice'")
     data = model.model_dump(mode="json")
-    variants = [with_values(data, {"wing.lattice.spanwise": s, "wing.lattice.chordwise": c}) for s, c in lattices]  # all checked first
+    variants = [with_values(data, {"wing.lattice.spanwise": s, "wing.lattice.chordwise": c}) for s, c in lattices]
     panels, rows = [], []
     for lattice, variant in zip(lattices, variants):
         panels.append(wing_lattice(wing_structure(variant.wing)).size)
